@@ -1,0 +1,1 @@
+//! Variable-stiffness contact environment and force sensor.

@@ -1,0 +1,1 @@
+//! Hybrid impedance/admittance switching control law (Formenti et al. 2022).

@@ -1,0 +1,34 @@
+//! `cargo xtask test`: every test of the project, in one command.
+//!
+//! 1. the pinned Python environment (it also provides libclang for bindgen when the system
+//!    has none);
+//! 2. `cargo test --workspace` (unit, property and integration tests; builds the examples the
+//!    cross-tool tests drive);
+//! 3. the cross-tool tests in `tests/` with pytest (Pinocchio, fmpy, ...).
+//!
+//! Nothing is skipped silently: a missing tool is an error that says what to install.
+
+use anyhow::Result;
+
+use crate::{cargo, python, root, run_checked, target_dir};
+
+pub fn run(args: &[String]) -> Result<()> {
+    let venv = python::ensure()?;
+    let libclang = venv.libclang_path();
+
+    let mut cmd = cargo();
+    cmd.args(["test", "--workspace"]);
+    if let Some(dir) = &libclang {
+        cmd.env("LIBCLANG_PATH", dir);
+    }
+    run_checked(&mut cmd)?;
+
+    let mut pytest = std::process::Command::new(venv.python());
+    pytest
+        .current_dir(root())
+        .args(["-m", "pytest", "tests", "-p", "no:cacheprovider", "-rA"])
+        .args(args)
+        .env("HYBRID_TARGET_DIR", target_dir())
+        .env("HYBRID_ROOT", root());
+    run_checked(&mut pytest)
+}
