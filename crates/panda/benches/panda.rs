@@ -1,0 +1,2 @@
+//! Criterion benchmark `panda` (placeholder, filled below).
+fn main() {}
