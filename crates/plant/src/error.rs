@@ -1,0 +1,32 @@
+use thiserror::Error;
+
+/// What can go wrong in the plant. Every variant names the variable (as the FMU calls it) and
+/// the value.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PlantError {
+    #[error("{name} = {value} is invalid: {why}")]
+    InvalidParameter {
+        name: String,
+        value: f64,
+        why: String,
+    },
+    #[error("input {name} = {value} is not finite")]
+    NonFiniteInput { name: String, value: f64 },
+    #[error("the integration diverged at t = {t} s: {name} = {value} is beyond physical bounds")]
+    Diverged { t: f64, name: String, value: f64 },
+    #[error("step size h = {0} must be finite and > 0")]
+    BadStep(f64),
+    #[error("robot model: {0}")]
+    Model(#[from] panda::PandaError),
+}
+
+impl From<contact::ContactError> for PlantError {
+    fn from(e: contact::ContactError) -> Self {
+        let contact::ContactError::Invalid { name, value, why } = e;
+        PlantError::InvalidParameter {
+            name,
+            value,
+            why: why.to_string(),
+        }
+    }
+}

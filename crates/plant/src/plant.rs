@@ -1,0 +1,295 @@
+//! [`Plant`]: the cell's state, advanced one communication step at a time.
+
+use contact::{Contact, ForceSensor, Surface};
+use panda::{CartesianInertia, Data, Panda, Vector3, Vector6, Vector7};
+use serde::{Deserialize, Serialize};
+
+use crate::{ArmState, PlantError, PlantMode, PlantParams, arm_substep, arm_terms};
+
+/// Inputs held over a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PlantInputs {
+    /// `tau[1..7]` [N m]: joint torque command (panda mode).
+    pub tau: Vector7,
+    /// `F_ctrl[1..6]` [N, N m]: force on the point mass; only z acts (point_mass mode).
+    pub f_ctrl: Vector6<f64>,
+}
+
+/// Outputs after a step (INTERFACE.md, PandaEnvironment).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PlantOutputs {
+    pub q: Vector7,
+    pub dq: Vector7,
+    /// TCP pose `[x, y, z, roll, pitch, yaw]`.
+    pub x: Vector6<f64>,
+    /// TCP twist `[v; w]`.
+    pub dx: Vector6<f64>,
+    /// Diagonal of the Cartesian inertia at the TCP: the dynamically consistent (J M^-1 J^T)^-1,
+    /// the inertia the surface really feels (the mass on every DoF in point_mass mode).
+    pub mx: Vector6<f64>,
+    /// Contact wrench as the sensor measures it.
+    pub f_ext: Vector6<f64>,
+    /// True environment stiffness per DoF.
+    pub k_env: Vector6<f64>,
+    pub contact: bool,
+    pub penetration: f64,
+}
+
+/// Bound on |q'_j| beyond which the integration counts as diverged: fifty times the Panda's
+/// velocity limit (about 110 to 130 rad/s). Even the unactuated arm collapsing under gravity
+/// from the ready pose stays below 30 rad/s in its first second.
+const DIVERGENCE_FACTOR: f64 = 50.0;
+
+/// The whole mutable state of the plant; [`Plant`] adds what is derived from the parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlantState {
+    time: f64,
+    arm: ArmState,
+    /// Point mass: height and vertical velocity.
+    z: f64,
+    vz: f64,
+    sensor: ForceSensor,
+    outputs: PlantOutputs,
+}
+
+/// The simulated cell. Build it with [`Plant::new`], then call [`Plant::step`] once per
+/// communication step; a step that fails leaves the plant as it was.
+#[derive(Debug, Clone)]
+pub struct Plant {
+    params: PlantParams,
+    model: Panda,
+    data: Data,
+    surface: Surface,
+    state: PlantState,
+}
+
+impl Plant {
+    /// The cell at rest at `q_init` (or the point mass at z = 0) at time `start`, with the
+    /// surface placed relative to that initial TCP position.
+    pub fn new(params: PlantParams, start: f64) -> Result<Self, PlantError> {
+        params.validate()?;
+        let model = if params.hand {
+            Panda::gaz2019()
+        } else {
+            Panda::gaz2019_without_hand()
+        };
+        let mut data = Data::new(&model);
+        let arm = ArmState {
+            q: Vector7::from(params.q_init),
+            dq: Vector7::zeros(),
+        };
+        let origin = match params.robot_mode {
+            PlantMode::Panda => {
+                panda::forward_kinematics(&model, &mut data, &arm.q)?;
+                data.tcp.translation.vector
+            }
+            PlantMode::PointMass => Vector3::zeros(),
+        };
+        let surface = Surface::new(
+            origin,
+            params.env_offset,
+            params.env_d,
+            params.env_mu,
+            params.env_axis,
+            params.profile()?,
+        )?;
+        let sensor = ForceSensor::new(
+            params.sensor_noise,
+            params.sensor_seed,
+            params.sensor_cutoff,
+        )?;
+        let state = PlantState {
+            time: start,
+            arm,
+            z: 0.0,
+            vz: 0.0,
+            sensor,
+            outputs: PlantOutputs::default(),
+        };
+        let mut plant = Plant {
+            params,
+            model,
+            data,
+            surface,
+            state,
+        };
+        plant.state.outputs = plant.measure(0.0)?;
+        Ok(plant)
+    }
+
+    pub fn params(&self) -> &PlantParams {
+        &self.params
+    }
+
+    pub fn outputs(&self) -> &PlantOutputs {
+        &self.state.outputs
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// The complete mutable state (for FMU state save and restore).
+    pub fn state(&self) -> &PlantState {
+        &self.state
+    }
+
+    /// Restores a state taken with [`Plant::state`] from a plant with the same parameters.
+    pub fn set_state(&mut self, state: PlantState) {
+        self.state = state;
+    }
+
+    /// Advances from the current time by `h` with `inputs` held, in `solver.substeps` equal
+    /// sub-steps, then samples the sensor.
+    pub fn step(&mut self, h: f64, inputs: &PlantInputs) -> Result<&PlantOutputs, PlantError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(PlantError::BadStep(h));
+        }
+        check_finite("tau", inputs.tau.as_slice())?;
+        check_finite("F_ctrl", inputs.f_ctrl.as_slice())?;
+        let before = self.state.clone();
+        let result = self.advance(h, inputs);
+        if result.is_err() {
+            self.state = before;
+        }
+        result.map(|()| &self.state.outputs)
+    }
+
+    fn advance(&mut self, h: f64, inputs: &PlantInputs) -> Result<(), PlantError> {
+        let n = self.params.substeps;
+        let dt = h / f64::from(n);
+        let t0 = self.state.time;
+        // A Franka-like interface adds g(q) of the communication point, held over the step
+        // as its 1 kHz torque loop does.
+        let mut tau = inputs.tau;
+        for k in 0..n {
+            let t = t0 + f64::from(k) * dt;
+            match self.params.robot_mode {
+                PlantMode::Panda => {
+                    arm_terms(&self.model, &mut self.data, &self.state.arm)?;
+                    if k == 0 && self.params.add_gravity {
+                        tau += self.data.gravity;
+                    }
+                    let f_env = tcp_contact(&self.surface, t, &self.data).wrench;
+                    arm_substep(
+                        &self.model,
+                        &self.data,
+                        &mut self.state.arm,
+                        &tau,
+                        &f_env,
+                        self.params.friction,
+                        dt,
+                    )?;
+                }
+                PlantMode::PointMass => {
+                    let s = &mut self.state;
+                    let c = self.surface.contact(
+                        t,
+                        &Vector3::new(0.0, 0.0, s.z),
+                        &Vector3::new(0.0, 0.0, s.vz),
+                    );
+                    s.vz += dt * (inputs.f_ctrl[2] + c.wrench[2]) / self.params.mass;
+                    s.z += dt * s.vz;
+                }
+            }
+            self.check_bounds(t + dt)?;
+        }
+        self.state.time = t0 + h;
+        self.state.outputs = self.measure(h)?;
+        Ok(())
+    }
+
+    fn check_bounds(&self, t: f64) -> Result<(), PlantError> {
+        let diverged = |name: String, value: f64| Err(PlantError::Diverged { t, name, value });
+        match self.params.robot_mode {
+            PlantMode::Panda => {
+                let arm = &self.state.arm;
+                for j in 0..7 {
+                    let bound = DIVERGENCE_FACTOR * self.model.limits.dq_max[j];
+                    if !(arm.dq[j].abs() <= bound) {
+                        return diverged(format!("dq[{}]", j + 1), arm.dq[j]);
+                    }
+                    if !arm.q[j].is_finite() {
+                        return diverged(format!("q[{}]", j + 1), arm.q[j]);
+                    }
+                }
+            }
+            PlantMode::PointMass => {
+                let s = &self.state;
+                if !(s.vz.abs() <= 1e3 && s.z.abs() <= 1e3) {
+                    return diverged("x[3]".into(), s.z);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Outputs at the current state; the sensor sees the contact after `dt` since its last
+    /// sample.
+    fn measure(&mut self, dt: f64) -> Result<PlantOutputs, PlantError> {
+        let t = self.state.time;
+        let (q, dq, x, dx, mx, contact) = match self.params.robot_mode {
+            PlantMode::Panda => {
+                let arm = self.state.arm;
+                panda::compute_all_terms(&self.model, &mut self.data, &arm.q, &arm.dq)?;
+                let lambda =
+                    panda::cartesian_inertia(&self.data, CartesianInertia::DynamicallyConsistent)?;
+                let contact = tcp_contact(&self.surface, t, &self.data);
+                (
+                    arm.q,
+                    arm.dq,
+                    self.data.pose,
+                    self.data.twist,
+                    lambda.diagonal(),
+                    contact,
+                )
+            }
+            PlantMode::PointMass => {
+                let (z, vz) = (self.state.z, self.state.vz);
+                let contact = self.surface.contact(
+                    t,
+                    &Vector3::new(0.0, 0.0, z),
+                    &Vector3::new(0.0, 0.0, vz),
+                );
+                let x = Vector6::new(0.0, 0.0, z, 0.0, 0.0, 0.0);
+                let dx = Vector6::new(0.0, 0.0, vz, 0.0, 0.0, 0.0);
+                (
+                    Vector7::from(self.params.q_init),
+                    Vector7::zeros(),
+                    x,
+                    dx,
+                    Vector6::repeat(self.params.mass),
+                    contact,
+                )
+            }
+        };
+        Ok(PlantOutputs {
+            q,
+            dq,
+            x,
+            dx,
+            mx,
+            f_ext: self.state.sensor.sample(&contact.wrench, dt),
+            k_env: contact.k_env(),
+            contact: contact.in_contact,
+            penetration: contact.penetration,
+        })
+    }
+}
+
+/// The contact at the TCP whose kinematics `data` holds.
+fn tcp_contact(surface: &Surface, t: f64, data: &Data) -> Contact {
+    let p = data.tcp.translation.vector;
+    let v = data.twist.fixed_rows::<3>(0).into_owned();
+    surface.contact(t, &p, &v)
+}
+
+fn check_finite(name: &str, values: &[f64]) -> Result<(), PlantError> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(PlantError::NonFiniteInput {
+            name: format!("{name}[{}]", i + 1),
+            value: values[i],
+        }),
+        None => Ok(()),
+    }
+}

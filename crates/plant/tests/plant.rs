@@ -1,0 +1,285 @@
+//! Behaviour of the simulated cell against closed forms and against its own finer integration.
+
+use panda::{Data, Panda, Vector6, Vector7};
+use plant::{Plant, PlantError, PlantInputs, PlantMode, PlantParams};
+
+const H: f64 = 1e-3;
+
+fn free_space() -> PlantParams {
+    PlantParams {
+        env_offset: -10.0,
+        ..PlantParams::default()
+    }
+}
+
+/// g(q) at the plant's current joints, from an independent model instance.
+fn gravity(q: &Vector7) -> Vector7 {
+    let model = Panda::gaz2019();
+    let mut data = Data::new(&model);
+    panda::compute_all_terms(&model, &mut data, q, &Vector7::zeros()).unwrap();
+    data.gravity
+}
+
+/// Static equilibrium: tau = g(q_init) holds the arm at rest exactly (C q' = tau_f = 0 at
+/// q' = 0), the `add_gravity` interface with tau = 0 likewise.
+#[test]
+fn gravity_compensation_holds_the_arm_still() {
+    for add_gravity in [false, true] {
+        let mut plant = Plant::new(
+            PlantParams {
+                add_gravity,
+                ..free_space()
+            },
+            0.0,
+        )
+        .unwrap();
+        let q0 = plant.outputs().q;
+        let tau = if add_gravity {
+            Vector7::zeros()
+        } else {
+            gravity(&q0)
+        };
+        for _ in 0..1000 {
+            plant
+                .step(
+                    H,
+                    &PlantInputs {
+                        tau,
+                        ..Default::default()
+                    },
+                )
+                .unwrap();
+        }
+        let out = plant.outputs();
+        assert!(
+            (out.q - q0).amax() < 1e-12,
+            "add_gravity={add_gravity}: drift {}",
+            (out.q - q0).amax()
+        );
+        assert!(out.dq.amax() < 1e-12);
+        assert_eq!(out.f_ext, Vector6::zeros());
+        assert!(!out.contact);
+    }
+}
+
+/// `add_gravity` adds g(q) of the communication point: an external controller that sends
+/// tau + g(q_k) to a plant without it gives the same trajectory bit for bit.
+#[test]
+fn add_gravity_equals_gravity_in_the_command() {
+    let mut with = Plant::new(
+        PlantParams {
+            add_gravity: true,
+            ..PlantParams::default()
+        },
+        0.0,
+    )
+    .unwrap();
+    let mut without = Plant::new(PlantParams::default(), 0.0).unwrap();
+    for k in 0..600 {
+        let t = k as f64 * H;
+        let amplitude = |j: usize| if j < 4 { 1.0 } else { 0.05 };
+        let tau = Vector7::from_fn(|j, _| amplitude(j) * (3.0 * t + j as f64).sin());
+        with.step(
+            H,
+            &PlantInputs {
+                tau,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let g = gravity(&without.outputs().q);
+        without
+            .step(
+                H,
+                &PlantInputs {
+                    tau: tau + g,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+        assert_eq!(with.outputs(), without.outputs(), "step {k}");
+    }
+}
+
+/// Unforced, frictionless arm in gravity: total energy is conserved by the dynamics, so its
+/// drift measures the integrator; symplectic Euler keeps it bounded and first-order in dt.
+#[test]
+fn energy_drift_of_the_free_arm_is_small_and_first_order() {
+    let drift = |substeps: u32| {
+        let params = PlantParams {
+            friction: false,
+            substeps,
+            ..free_space()
+        };
+        let mut plant = Plant::new(params, 0.0).unwrap();
+        let model = Panda::gaz2019();
+        let mut data = Data::new(&model);
+        let energy = |q: &Vector7, dq: &Vector7, data: &mut Data| {
+            panda::compute_all_terms(&model, data, q, dq).unwrap();
+            let kinetic = 0.5 * dq.dot(&(data.mass * dq));
+            // Potential energy from the link CoM heights: integrate g along a path would do,
+            // but the sum of m_i g z_i is exact; recover it from the model's bodies.
+            let mut potential = 0.0;
+            for (i, body) in model.bodies().iter().enumerate() {
+                let com = data.rotations[i] * body.com + data.positions[i];
+                potential += body.mass * 9.81 * com.z;
+            }
+            kinetic + potential
+        };
+        let o = plant.outputs();
+        let e0 = energy(&o.q, &o.dq, &mut data);
+        let mut worst: f64 = 0.0;
+        for _ in 0..200 {
+            plant.step(H, &PlantInputs::default()).unwrap();
+            let o = plant.outputs();
+            worst = worst.max((energy(&o.q, &o.dq, &mut data) - e0).abs());
+        }
+        worst
+    };
+    let (coarse, fine) = (drift(10), drift(100));
+    println!("energy drift over 0.2 s: {coarse:.3e} J (10 sub-steps), {fine:.3e} J (100)");
+    assert!(coarse < 0.05, "energy drift {coarse} J with 10 sub-steps");
+    let ratio = coarse / fine;
+    assert!(
+        (5.0..20.0).contains(&ratio),
+        "first order: drift ratio {ratio} for 10x sub-steps"
+    );
+}
+
+/// A point mass pushed with a constant force onto the surface: free flight in closed form,
+/// then the spring; with contact damping it settles where K d = F (Hooke), and `K_env`,
+/// `contact`, `penetration` say so.
+#[test]
+fn point_mass_settles_where_the_spring_balances_the_force() {
+    let mut env_k = [0.0; 16];
+    env_k[0] = 2000.0;
+    let params = PlantParams {
+        robot_mode: PlantMode::PointMass,
+        mass: 2.0,
+        env_offset: -0.01,
+        env_d: 60.0,
+        env_k,
+        ..PlantParams::default()
+    };
+    let mut plant = Plant::new(params, 0.0).unwrap();
+    let push = PlantInputs {
+        f_ctrl: Vector6::new(0.0, 0.0, -20.0, 0.0, 0.0, 0.0),
+        ..Default::default()
+    };
+    for k in 1..=50 {
+        plant.step(H, &push).unwrap();
+        let t = k as f64 * H;
+        let free_fall = -0.5 * 10.0 * t * t; // F/m = 10 m/s^2 before contact (t < 44 ms)
+        assert!(
+            (plant.outputs().x[2] - free_fall).abs() < 10.0 * H * t + 1e-12,
+            "t = {t}"
+        );
+    }
+    for _ in 0..3000 {
+        plant.step(H, &push).unwrap();
+    }
+    let out = plant.outputs();
+    assert!(
+        (out.penetration - 0.01).abs() < 1e-9,
+        "penetration {}",
+        out.penetration
+    );
+    assert!((out.f_ext[2] - 20.0).abs() < 1e-6, "force {}", out.f_ext[2]);
+    assert!(out.contact);
+    assert_eq!(out.k_env[2], 2000.0);
+    assert_eq!(out.mx[2], 2.0);
+}
+
+/// Bad input: a non-finite torque is rejected by name and leaves the plant as it was; a
+/// runaway integration stops with an error instead of producing garbage; bad parameters are
+/// named.
+#[test]
+fn clear_failures() {
+    let mut plant = Plant::new(PlantParams::default(), 0.0).unwrap();
+    let before = plant.state().clone();
+    let mut tau = Vector7::zeros();
+    tau[2] = f64::NAN;
+    let e = plant
+        .step(
+            H,
+            &PlantInputs {
+                tau,
+                ..Default::default()
+            },
+        )
+        .unwrap_err();
+    assert_eq!(e.to_string(), "input tau[3] = NaN is not finite");
+    assert_eq!(plant.state(), &before);
+
+    let mut tau = Vector7::zeros();
+    tau[6] = 1e5;
+    let e = plant
+        .step(
+            H,
+            &PlantInputs {
+                tau,
+                ..Default::default()
+            },
+        )
+        .unwrap_err();
+    assert!(
+        matches!(e, PlantError::Diverged { ref name, .. } if name.starts_with("dq[")),
+        "{e}"
+    );
+    assert_eq!(plant.state(), &before, "a failed step changes nothing");
+    assert!(plant.outputs().dq.iter().all(|v| v.is_finite()));
+
+    let mut q_init = panda::READY_POSE;
+    q_init[3] = 0.5;
+    let e = Plant::new(
+        PlantParams {
+            q_init,
+            ..PlantParams::default()
+        },
+        0.0,
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string().starts_with("q_init[4] = 0.5 is invalid"),
+        "{e}"
+    );
+    let e = Plant::new(
+        PlantParams {
+            substeps: 0,
+            ..PlantParams::default()
+        },
+        0.0,
+    )
+    .unwrap_err();
+    assert!(e.to_string().starts_with("solver.substeps = 0"), "{e}");
+    let e = Plant::new(
+        PlantParams {
+            mass: -1.0,
+            ..PlantParams::default()
+        },
+        0.0,
+    )
+    .unwrap_err();
+    assert!(e.to_string().starts_with("mass = -1"), "{e}");
+    let e = Plant::new(
+        PlantParams {
+            env_points: 3,
+            env_s: [5.0; 16],
+            ..PlantParams::default()
+        },
+        0.0,
+    );
+    assert!(e.is_ok(), "equal abscissas are a step");
+    let mut env_s = [0.0; 16];
+    env_s[1] = -1.0;
+    let e = Plant::new(
+        PlantParams {
+            env_points: 2,
+            env_s,
+            ..PlantParams::default()
+        },
+        0.0,
+    )
+    .unwrap_err();
+    assert!(e.to_string().starts_with("env.s[2] = -1"), "{e}");
+}
