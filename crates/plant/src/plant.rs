@@ -206,7 +206,7 @@ impl Plant {
                 let arm = &self.state.arm;
                 for j in 0..7 {
                     let bound = DIVERGENCE_FACTOR * self.model.limits.dq_max[j];
-                    if !(arm.dq[j].abs() <= bound) {
+                    if arm.dq[j].is_nan() || arm.dq[j].abs() > bound {
                         return diverged(format!("dq[{}]", j + 1), arm.dq[j]);
                     }
                     if !arm.q[j].is_finite() {
@@ -216,7 +216,7 @@ impl Plant {
             }
             PlantMode::PointMass => {
                 let s = &self.state;
-                if !(s.vz.abs() <= 1e3 && s.z.abs() <= 1e3) {
+                if s.z.is_nan() || s.vz.is_nan() || s.vz.abs() > 1e3 || s.z.abs() > 1e3 {
                     return diverged("x[3]".into(), s.z);
                 }
             }
