@@ -1,0 +1,689 @@
+//! The controller: inputs, outputs, state and the tick (DESIGN.md section 3).
+//!
+//! Order of one tick at time t (inputs read at t, outputs are this tick's command):
+//! 1. check dt and the inputs used by the robot mode (state untouched on error);
+//! 2. robot terms: panda mode evaluates the model (pose, J, J'q', M, C q', g, Mx); Cartesian mode
+//!    takes x_in, dx_in, Mx_in;
+//! 3. gains in force approach the tuned parameters (`gain_filter_tau`);
+//! 4. e = x - x0 (log-map orientation error), ev = x' - dx0, F_IMP (eq. 4) for all DoFs;
+//!    backward differences x'' and F_IMP' (optional low-pass);
+//! 5. stiffness for the n law (input or estimator), clocks advance (eq. 11, 17, 22);
+//! 6. per DoF: impedance phase -> F_IMP,i (and the initialisation helpers are maintained);
+//!    switch to admittance -> initialise (e_d, e_d') by `switch_init`, F_ADM,i;
+//!    admittance phase -> F_ADM,i (eq. 9);
+//! 7. panda mode: tau (eq. 3) + null space, rate limit, saturation;
+//! 8. the virtual states (admittance, x_ref, differential helper) advance to t + dt by the exact
+//!    ZOH discretisation with F_env held.
+
+use nalgebra::{Matrix6, Rotation3, Vector3, Vector6};
+use panda::{Data, Panda, PandaError};
+use serde::{Deserialize, Serialize};
+
+use crate::Vector7;
+use crate::admittance::f_adm;
+use crate::estimator::{EstimatorSettings, StiffnessEstimator};
+use crate::impedance;
+use crate::init::{self, InitInputs};
+use crate::orientation::{pose_error, pose_plus, rotation_from_rpy};
+use crate::params::{NStiffness, ParamError, Params, RobotMode, SwitchInit};
+use crate::switching::{Clock, Event, Laws, Phase};
+use crate::torque;
+use crate::zoh::{Zoh2, first_order_step, lowpass_alpha};
+
+/// Inputs of one tick (INTERFACE.md HybridController inputs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// `q[1..7]` [rad] (panda mode).
+    pub q: Vector7,
+    /// `dq[1..7]` [rad/s] (panda mode).
+    pub dq: Vector7,
+    /// `F_ext[1..6]`: wrench the environment exerts on the robot, at the TCP, base frame.
+    pub f_ext: Vector6<f64>,
+    /// `x0[1..6]`: setpoint pose `[x, y, z, roll, pitch, yaw]`.
+    pub x0: Vector6<f64>,
+    /// `dx0[1..6]`: setpoint twist `[v; w]`.
+    pub dx0: Vector6<f64>,
+    /// `ddx0[1..6]`: setpoint acceleration.
+    pub ddx0: Vector6<f64>,
+    /// `K_env[1..6]`: environment stiffness (n.stiffness = input).
+    pub k_env: Vector6<f64>,
+    /// `x_in[1..6]`: measured pose (cartesian mode).
+    pub x_in: Vector6<f64>,
+    /// `dx_in[1..6]`: measured twist (cartesian mode).
+    pub dx_in: Vector6<f64>,
+    /// `Mx_in[1..6]`: Cartesian inertia diagonal, > 0 (cartesian mode).
+    pub mx_in: Vector6<f64>,
+}
+
+impl Default for Inputs {
+    /// Zeros, except q = the ready pose and Mx_in = 1.
+    fn default() -> Self {
+        Inputs {
+            q: Vector7::from_column_slice(&panda::READY_POSE),
+            dq: Vector7::zeros(),
+            f_ext: Vector6::zeros(),
+            x0: Vector6::zeros(),
+            dx0: Vector6::zeros(),
+            ddx0: Vector6::zeros(),
+            k_env: Vector6::zeros(),
+            x_in: Vector6::zeros(),
+            dx_in: Vector6::zeros(),
+            mx_in: Vector6::repeat(1.0),
+        }
+    }
+}
+
+/// Outputs of the last tick (INTERFACE.md HybridController outputs, plus diagnostics).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    /// `tau[1..7]` [N m]: joint torque command (zero in cartesian mode).
+    pub tau: Vector7,
+    /// `F_ctrl[1..6]`: the Cartesian control wrench F_CTRL.
+    pub f_ctrl: Vector6<f64>,
+    /// `adm[1..6]`: DoF in its admittance phase.
+    pub adm: [bool; 6],
+    /// `n[1..6]`: duty cycle (impedance share) in force.
+    pub n: Vector6<f64>,
+    /// `delta[1..6]` [s]: switching period in force.
+    pub delta: Vector6<f64>,
+    /// `x[1..6]`: measured pose used.
+    pub x: Vector6<f64>,
+    /// `x_d[1..6]`: admittance reference x0 + e_d (during the impedance phase: the candidate of
+    /// the selected method, eq. 13 with the eq. 14 candidate, or the differential state).
+    pub x_d: Vector6<f64>,
+    /// `x_ref[1..6]`: ideal impedance reference (eq. 20).
+    pub x_ref: Vector6<f64>,
+    /// `p[1..6]`: x - x_ref.
+    pub p: Vector6<f64>,
+    /// `Mx[1..6]`: diagonal of the Cartesian inertia in use.
+    pub mx: Vector6<f64>,
+    /// `K_hat[1..6]`: stiffness the n law used.
+    pub k_hat: Vector6<f64>,
+    // ---- diagnostics beyond INTERFACE.md ----
+    /// `F_imp[1..6]`: eq. 4 at this tick (computed for every DoF, whatever its phase).
+    pub f_imp: Vector6<f64>,
+    /// `switched[1..6]`: an impedance-to-admittance switch happened at this tick.
+    pub switched: [bool; 6],
+    /// `F_jump[1..6]`: F_ADM - F_IMP at the last impedance-to-admittance switch.
+    pub f_jump: Vector6<f64>,
+    /// `dF_jump[1..6]`: F_ADM' - F_IMP' at the last switch (e_d'' by eq. 8, F_IMP' estimated).
+    pub df_jump: Vector6<f64>,
+    /// `contact[1..6]`: estimator's contact detection.
+    pub contact: [bool; 6],
+    /// `tau_rate_limited`: joint-ticks limited by tau.rate_max so far.
+    pub tau_rate_limited: u64,
+    /// `tau_saturated`: joint-ticks saturated at tau.max so far.
+    pub tau_saturated: u64,
+    /// Time of this tick [s] (0 at the first tick).
+    pub time: f64,
+}
+
+/// A rejected tick; the controller's state and outputs are unchanged.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum TickError {
+    /// dt must be finite and > 0.
+    #[error("dt = {0} must be finite and > 0")]
+    BadDt(f64),
+    /// A non-finite input; `name[index]` with the INTERFACE.md name and 1-based index.
+    #[error("input {name}[{index}] = {value} is not finite")]
+    NonFinite {
+        /// INTERFACE.md name (`q`, `F_ext`, `Mx_in`, ...).
+        name: &'static str,
+        /// 1-based element index.
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// `Mx_in[index]` must be > 0.
+    #[error("input {name}[{index}] = {value} must be > 0")]
+    NonPositive {
+        /// INTERFACE.md name.
+        name: &'static str,
+        /// 1-based element index.
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// The robot model could not be evaluated (e.g. singular Jacobian).
+    #[error("robot model: {0}")]
+    Model(#[from] PandaError),
+    /// The law produced a non-finite value from finite inputs (extreme magnitudes).
+    #[error("non-finite result in {0}")]
+    NonFiniteResult(&'static str),
+}
+
+fn check<const N: usize>(
+    name: &'static str,
+    v: &nalgebra::SVector<f64, N>,
+) -> Result<(), TickError> {
+    for (i, &value) in v.iter().enumerate() {
+        if !value.is_finite() {
+            return Err(TickError::NonFinite {
+                name,
+                index: i + 1,
+                value,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Gains in force (they approach the tuned parameters, see `Params::gain_filter_tau`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct Gains {
+    md: Vector6<f64>,
+    kd: Vector6<f64>,
+    hd: Vector6<f64>,
+    kp: Vector6<f64>,
+    kv: Vector6<f64>,
+    ns_k: f64,
+    ns_d: f64,
+}
+
+impl Gains {
+    fn of(p: &Params) -> Gains {
+        Gains {
+            md: p.md,
+            kd: p.kd,
+            hd: p.hd,
+            kp: p.kp,
+            kv: p.kv,
+            ns_k: p.nullspace_k,
+            ns_d: p.nullspace_d,
+        }
+    }
+
+    fn approach(&mut self, p: &Params, alpha: f64) {
+        fn go(x: &mut f64, target: f64, alpha: f64) {
+            let d = target - *x;
+            if d.abs() <= 1e-12 * target.abs() || alpha >= 1.0 {
+                *x = target;
+            } else {
+                *x += alpha * d;
+            }
+        }
+        for i in 0..6 {
+            go(&mut self.md[i], p.md[i], alpha);
+            go(&mut self.kd[i], p.kd[i], alpha);
+            go(&mut self.hd[i], p.hd[i], alpha);
+            go(&mut self.kp[i], p.kp[i], alpha);
+            go(&mut self.kv[i], p.kv[i], alpha);
+        }
+        go(&mut self.ns_k, p.nullspace_k, alpha);
+        go(&mut self.ns_d, p.nullspace_d, alpha);
+    }
+
+    fn dd(&self) -> Vector6<f64> {
+        Vector6::from_fn(|i, _| 2.0 * self.hd[i] * (self.kd[i] * self.md[i]).sqrt())
+    }
+}
+
+/// State of one Cartesian DoF.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Dof {
+    clock: Clock,
+    /// Admittance virtual state (valid in the admittance phase).
+    e_d: f64,
+    de_d: f64,
+    /// Eq. 14 candidate e_d' of the last impedance tick.
+    cand: f64,
+    /// Differential-method state (eq. 15), integrated during the impedance phase.
+    e_d_diff: f64,
+    /// Ideal reference e_ref = x_ref - x0 and its rate.
+    e_ref: f64,
+    de_ref: f64,
+    zoh: Zoh2,
+    f_jump: f64,
+    df_jump: f64,
+}
+
+impl Default for Dof {
+    fn default() -> Self {
+        Dof {
+            clock: Clock::default(),
+            e_d: 0.0,
+            de_d: 0.0,
+            cand: 0.0,
+            e_d_diff: 0.0,
+            e_ref: 0.0,
+            de_ref: 0.0,
+            zoh: Zoh2::default(),
+            f_jump: 0.0,
+            df_jump: 0.0,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct State {
+    started: bool,
+    time: f64,
+    gains: Gains,
+    dof: [Dof; 6],
+    prev_dx: Vector6<f64>,
+    acc: Vector6<f64>,
+    prev_f_imp: Vector6<f64>,
+    df_imp: Vector6<f64>,
+    prev_tau: Option<Vector7>,
+    est: [StiffnessEstimator; 6],
+    rate_count: u64,
+    sat_count: u64,
+}
+
+impl State {
+    fn new(p: &Params) -> State {
+        State {
+            started: false,
+            time: 0.0,
+            gains: Gains::of(p),
+            dof: Default::default(),
+            prev_dx: Vector6::zeros(),
+            acc: Vector6::zeros(),
+            prev_f_imp: Vector6::zeros(),
+            df_imp: Vector6::zeros(),
+            prev_tau: None,
+            est: std::array::from_fn(|i| StiffnessEstimator::new(p.est_k_init[i])),
+            rate_count: 0,
+            sat_count: 0,
+        }
+    }
+}
+
+/// The hybrid impedance/admittance controller. Clone it or serialize it (serde) to save and
+/// restore its state; the Panda model and its workspace are not serialized (the model is rebuilt
+/// as `Panda::gaz2019()`; use [`Controller::set_model`] after deserializing a custom one).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Controller {
+    params: Params,
+    state: State,
+    outputs: Outputs,
+    #[serde(skip, default = "Panda::gaz2019")]
+    model: Panda,
+    #[serde(skip)]
+    data: Data,
+}
+
+impl PartialEq for Controller {
+    /// Equal parameters, state and outputs (the model workspace is scratch).
+    fn eq(&self, o: &Controller) -> bool {
+        self.params == o.params
+            && self.state == o.state
+            && self.outputs == o.outputs
+            && self.model == o.model
+    }
+}
+
+impl Controller {
+    /// A controller with the Panda model of Gaz et al. with the Franka Hand.
+    pub fn new(params: Params) -> Result<Self, ParamError> {
+        Self::with_model(params, Panda::gaz2019())
+    }
+
+    /// A controller with a given robot model (panda mode).
+    pub fn with_model(params: Params, model: Panda) -> Result<Self, ParamError> {
+        params.validate()?;
+        Ok(Controller {
+            state: State::new(&params),
+            params,
+            outputs: Outputs::default(),
+            data: Data::new(&model),
+            model,
+        })
+    }
+
+    /// Replaces the robot model (keeps the state).
+    pub fn set_model(&mut self, model: Panda) {
+        self.data = Data::new(&model);
+        self.model = model;
+    }
+
+    /// The robot model.
+    pub fn model(&self) -> &Panda {
+        &self.model
+    }
+
+    /// Parameters in force (the tuned targets; gains approach them by `gain_filter_tau`).
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// New parameters: validated; after the first tick, changing a non-tunable parameter
+    /// (`robot.mode`, `cartesian.inertia`) is rejected. See [`Params`] for how each takes effect.
+    pub fn set_params(&mut self, params: Params) -> Result<(), ParamError> {
+        params.validate()?;
+        if self.state.started {
+            self.params.tunable_diff(&params)?;
+        } else {
+            self.state.gains = Gains::of(&params);
+            self.state.est = std::array::from_fn(|i| StiffnessEstimator::new(params.est_k_init[i]));
+        }
+        self.params = params;
+        Ok(())
+    }
+
+    /// Back to the state after [`Controller::new`] (parameters kept).
+    pub fn reset(&mut self) {
+        self.state = State::new(&self.params);
+        self.outputs = Outputs::default();
+    }
+
+    /// Outputs of the last successful tick.
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    /// Whether the first tick has run.
+    pub fn started(&self) -> bool {
+        self.state.started
+    }
+
+    /// Time of the next tick [s].
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    fn check_inputs(&self, u: &Inputs) -> Result<(), TickError> {
+        check("F_ext", &u.f_ext)?;
+        check("x0", &u.x0)?;
+        check("dx0", &u.dx0)?;
+        check("ddx0", &u.ddx0)?;
+        if self.params.n_stiffness == NStiffness::Input {
+            check("K_env", &u.k_env)?;
+        }
+        match self.params.robot_mode {
+            RobotMode::Panda => {
+                check("q", &u.q)?;
+                check("dq", &u.dq)?;
+            }
+            RobotMode::Cartesian => {
+                check("x_in", &u.x_in)?;
+                check("dx_in", &u.dx_in)?;
+                check("Mx_in", &u.mx_in)?;
+                for (i, &m) in u.mx_in.iter().enumerate() {
+                    if m <= 0.0 {
+                        return Err(TickError::NonPositive {
+                            name: "Mx_in",
+                            index: i + 1,
+                            value: m,
+                        });
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// One control tick of length `dt` with the inputs at its start. On error nothing changes.
+    pub fn tick(&mut self, u: &Inputs, dt: f64) -> Result<&Outputs, TickError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(TickError::BadDt(dt));
+        }
+        self.check_inputs(u)?;
+        let p = &self.params;
+
+        // 2. robot terms
+        let (pos, rot, pose, vel, mx, jdq) = match p.robot_mode {
+            RobotMode::Panda => {
+                panda::compute_all_terms(&self.model, &mut self.data, &u.q, &u.dq)?;
+                let mx = panda::cartesian_inertia(&self.data, p.cartesian_inertia)?;
+                let d = &self.data;
+                let jdq = if p.jdot_compensation {
+                    d.jdot_qdot
+                } else {
+                    Vector6::zeros()
+                };
+                (
+                    d.tcp.translation.vector,
+                    Rotation3::from_matrix_unchecked(d.tcp_rotation),
+                    d.pose,
+                    d.twist,
+                    mx,
+                    jdq,
+                )
+            }
+            RobotMode::Cartesian => (
+                Vector3::new(u.x_in[0], u.x_in[1], u.x_in[2]),
+                rotation_from_rpy(u.x_in[3], u.x_in[4], u.x_in[5]),
+                u.x_in,
+                u.dx_in,
+                Matrix6::from_diagonal(&u.mx_in),
+                Vector6::zeros(),
+            ),
+        };
+
+        let mut s = self.state.clone();
+        // 3. gains in force
+        if s.started {
+            let alpha = if p.gain_filter_tau > 0.0 {
+                1.0 - (-dt / p.gain_filter_tau).exp()
+            } else {
+                1.0
+            };
+            s.gains.approach(p, alpha);
+        } else {
+            s.gains = Gains::of(p);
+        }
+        let g = s.gains;
+        let dd = g.dd();
+
+        // 4. errors, F_IMP, derivative estimates
+        let e = pose_error(&pos, &rot, &u.x0);
+        let ev = vel - u.dx0;
+        let f_imp = impedance::f_imp(&mx, &g.md, &g.kd, &dd, &e, &ev, &u.ddx0, &u.f_ext, &jdq);
+        if s.started {
+            let alpha = lowpass_alpha(p.deriv_cutoff, dt);
+            let raw_acc = (vel - s.prev_dx) / dt;
+            let raw_df = (f_imp - s.prev_f_imp) / dt;
+            s.acc += (raw_acc - s.acc) * alpha;
+            s.df_imp += (raw_df - s.df_imp) * alpha;
+        }
+        s.prev_dx = vel;
+        s.prev_f_imp = f_imp;
+
+        let mut out = Outputs {
+            x: pose,
+            f_imp,
+            time: s.time,
+            ..Outputs::default()
+        };
+        let mut e_d_shown = Vector6::zeros();
+        let mut e_ref_now = Vector6::zeros();
+
+        for i in 0..6 {
+            // 5. stiffness and clock
+            let settings = EstimatorSettings {
+                lambda: p.est_lambda,
+                f_on: p.est_f_on[i],
+                f_off: p.est_f_off[i],
+                p0: p.est_p0,
+                k_lo: p.est_k_lo,
+                k_hi: p.est_k_hi,
+            };
+            let coord = if i < 3 { pos[i] } else { e[i] };
+            s.est[i].update(coord, vel[i], u.f_ext[i], &settings);
+            let k = match p.n_stiffness {
+                NStiffness::Input => u.k_env[i],
+                NStiffness::Estimated => s.est[i].k_hat(),
+            };
+            out.k_hat[i] = k;
+            out.contact[i] = s.est[i].in_contact();
+            out.mx[i] = mx[(i, i)];
+            let laws = Laws {
+                n_mode: p.n_mode,
+                n_fixed: p.n_fixed[i],
+                k_min: p.k_min[i],
+                k_max: p.k_max[i],
+                k_soft: p.k_soft[i],
+                k_stiff: p.k_stiff[i],
+                delta_mode: p.delta_mode,
+                delta0: p.delta0[i],
+                m0: p.m0[i],
+                a: p.a[i],
+                delta_min: p.delta_min,
+                delta_max: p.delta_max,
+                k,
+                m: mx[(i, i)],
+            };
+            let d = &mut s.dof[i];
+            let event = d.clock.advance(s.time, dt, &laws);
+            let (md, kd, ddi, kp, kv) = (g.md[i], g.kd[i], dd[i], g.kp[i], g.kv[i]);
+            d.zoh.update(md, ddi, kd, dt);
+            let ii = InitInputs {
+                e: e[i],
+                ev: ev[i],
+                av: s.acc[i] - u.ddx0[i],
+                dx0: u.dx0[i],
+                ddx0: u.ddx0[i],
+                f_imp: f_imp[i],
+                df_imp: s.df_imp[i],
+                f_env: u.f_ext[i],
+                md,
+                dd: ddi,
+                kd,
+                kp,
+                kv,
+                dt,
+            };
+            let ii_cand = if p.switch_init == SwitchInit::Ott {
+                ii.ott_view()
+            } else {
+                ii
+            };
+            match event {
+                Event::Start => {
+                    d.e_d = e[i];
+                    d.de_d = ev[i];
+                    d.cand = ii_cand.ev;
+                    d.e_d_diff = e[i];
+                    d.e_ref = e[i];
+                    d.de_ref = ev[i];
+                }
+                Event::ToImpedance => {
+                    d.cand = d.de_d;
+                    d.e_d_diff = d.e_d;
+                }
+                _ => {}
+            }
+            // 6. the law of this DoF
+            let f = match d.clock.phase {
+                Phase::Impedance => {
+                    d.cand = ii_cand.eq14_candidate(d.cand);
+                    e_d_shown[i] = if p.switch_init == SwitchInit::Differential {
+                        d.e_d_diff
+                    } else {
+                        ii_cand.eq13(d.cand)
+                    };
+                    f_imp[i]
+                }
+                Phase::Admittance => {
+                    if event == Event::ToAdmittance {
+                        d.cand = ii_cand.eq14_candidate(d.cand);
+                        let pair = init::initialise(
+                            p.switch_init,
+                            &ii,
+                            d.cand,
+                            d.e_d_diff,
+                            p.iter_tol,
+                            p.iter_step,
+                            p.iter_max,
+                        );
+                        d.e_d = pair.e_d;
+                        d.de_d = pair.de_d;
+                        let f = f_adm(kp, kv, e[i], ev[i], d.e_d, d.de_d);
+                        d.f_jump = f - f_imp[i];
+                        d.df_jump = ii.rate_mismatch(d.e_d, d.de_d);
+                        out.switched[i] = true;
+                        f
+                    } else {
+                        f_adm(kp, kv, e[i], ev[i], d.e_d, d.de_d)
+                    }
+                }
+            };
+            e_d_shown[i] = if d.clock.phase == Phase::Admittance {
+                d.e_d
+            } else {
+                e_d_shown[i]
+            };
+            out.f_ctrl[i] = f;
+            out.adm[i] = d.clock.phase == Phase::Admittance;
+            out.n[i] = d.clock.n;
+            out.delta[i] = d.clock.delta;
+            out.f_jump[i] = d.f_jump;
+            out.df_jump[i] = d.df_jump;
+            e_ref_now[i] = d.e_ref;
+
+            // 8. advance the virtual states to t + dt (F_env held over the tick)
+            if d.clock.phase == Phase::Admittance {
+                (d.e_d, d.de_d) = d.zoh.step(d.e_d, d.de_d, u.f_ext[i]);
+            } else {
+                let u15 = (f_imp[i] + kp * e[i] + kv * ev[i]) / kv;
+                d.e_d_diff = first_order_step(d.e_d_diff, u15, kp / kv, dt);
+            }
+            (d.e_ref, d.de_ref) = d.zoh.step(d.e_ref, d.de_ref, u.f_ext[i]);
+        }
+        out.x_d = pose_plus(&u.x0, &e_d_shown);
+        out.x_ref = pose_plus(&u.x0, &e_ref_now);
+        out.p = e - e_ref_now;
+
+        // 7. torque
+        if p.robot_mode == RobotMode::Panda {
+            let d = &self.data;
+            let mut tau = d.jacobian.transpose() * out.f_ctrl
+                + d.coriolis
+                + torque::nullspace_torque(&d.jacobian, &u.q, &u.dq, &p.q_ns, g.ns_k, g.ns_d);
+            if p.output_gravity {
+                tau += d.gravity;
+            }
+            let (r, sat) = torque::limit(
+                &mut tau,
+                s.prev_tau.as_ref(),
+                p.tau_rate_max,
+                dt,
+                &p.tau_max,
+            );
+            s.rate_count += r as u64;
+            s.sat_count += sat as u64;
+            s.prev_tau = Some(tau);
+            out.tau = tau;
+        }
+        out.tau_rate_limited = s.rate_count;
+        out.tau_saturated = s.sat_count;
+
+        if !out.f_ctrl.iter().all(|v| v.is_finite()) {
+            return Err(TickError::NonFiniteResult("F_ctrl"));
+        }
+        if !out.tau.iter().all(|v| v.is_finite()) {
+            return Err(TickError::NonFiniteResult("tau"));
+        }
+        let all = out
+            .x_d
+            .iter()
+            .chain(out.x_ref.iter())
+            .chain(out.p.iter())
+            .chain(out.mx.iter())
+            .chain(out.k_hat.iter())
+            .chain(out.delta.iter())
+            .chain(out.f_jump.iter())
+            .chain(out.df_jump.iter())
+            .chain(out.x.iter());
+        for v in all {
+            if !v.is_finite() {
+                return Err(TickError::NonFiniteResult("outputs"));
+            }
+        }
+        if !s.dof.iter().all(|d| {
+            [d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]
+                .iter()
+                .all(|v| v.is_finite())
+        }) || !s.acc.iter().chain(s.df_imp.iter()).all(|v| v.is_finite())
+        {
+            return Err(TickError::NonFiniteResult("state"));
+        }
+
+        s.time += dt;
+        s.started = true;
+        self.state = s;
+        self.outputs = out;
+        Ok(&self.outputs)
+    }
+}

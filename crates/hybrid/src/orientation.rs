@@ -1,0 +1,82 @@
+//! Pose errors. Translation: x - x0. Orientation: the rotation vector (log map) of R R0^T,
+//! expressed in the base frame (R, R0 from `[roll, pitch, yaw]` with R = Rz Ry Rx). Angular
+//! velocities are base-frame w, so the rotational error rate is taken as w - w0 (exact to first
+//! order in the error). Relative orientations between two rotation-vector errors (x - x_d,
+//! x - x_ref) are their difference in this chart centred at R0; x_d and x_ref orientations are
+//! exp(e) R0.
+
+use nalgebra::{Rotation3, Vector3, Vector6};
+
+/// R = Rz(yaw) Ry(pitch) Rx(roll).
+pub fn rotation_from_rpy(roll: f64, pitch: f64, yaw: f64) -> Rotation3<f64> {
+    Rotation3::from_euler_angles(roll, pitch, yaw)
+}
+
+/// `[roll, pitch, yaw]` of R (inverse of [`rotation_from_rpy`]).
+pub fn rpy(r: &Rotation3<f64>) -> Vector3<f64> {
+    let (roll, pitch, yaw) = r.euler_angles();
+    Vector3::new(roll, pitch, yaw)
+}
+
+/// Rotation vector of R R0^T (base frame).
+pub fn rotation_error(r: &Rotation3<f64>, r0: &Rotation3<f64>) -> Vector3<f64> {
+    (r * r0.transpose()).scaled_axis()
+}
+
+/// Pose error e = x - x0 (translation difference; rotation vector of R R0^T).
+pub fn pose_error(p: &Vector3<f64>, r: &Rotation3<f64>, x0: &Vector6<f64>) -> Vector6<f64> {
+    let r0 = rotation_from_rpy(x0[3], x0[4], x0[5]);
+    let rot = rotation_error(r, &r0);
+    Vector6::new(
+        p[0] - x0[0],
+        p[1] - x0[1],
+        p[2] - x0[2],
+        rot[0],
+        rot[1],
+        rot[2],
+    )
+}
+
+/// The pose x0 + e: translation x0 + e, orientation exp(e_rot) R0, as `[x, y, z, r, p, y]`.
+pub fn pose_plus(x0: &Vector6<f64>, e: &Vector6<f64>) -> Vector6<f64> {
+    let r0 = rotation_from_rpy(x0[3], x0[4], x0[5]);
+    let r = Rotation3::from_scaled_axis(Vector3::new(e[3], e[4], e[5])) * r0;
+    let a = rpy(&r);
+    Vector6::new(x0[0] + e[0], x0[1] + e[1], x0[2] + e[2], a[0], a[1], a[2])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// R = Rz Ry Rx by explicit matrix products (INTERFACE.md convention).
+    #[test]
+    fn rpy_convention() {
+        let (r, p, y) = (0.3, -0.4, 1.1);
+        let want = Rotation3::from_axis_angle(&Vector3::z_axis(), y)
+            * Rotation3::from_axis_angle(&Vector3::y_axis(), p)
+            * Rotation3::from_axis_angle(&Vector3::x_axis(), r);
+        assert!((rotation_from_rpy(r, p, y).matrix() - want.matrix()).norm() < 1e-15);
+        let back = rpy(&want);
+        assert!((back - Vector3::new(r, p, y)).norm() < 1e-14);
+    }
+
+    /// A rotation of angle a about a base-frame axis u applied to R0 gives the error a u, and
+    /// pose_plus inverts pose_error.
+    #[test]
+    fn log_map_error() {
+        let x0 = Vector6::new(0.3, 0.0, 0.5, std::f64::consts::PI, 0.1, -0.2);
+        let r0 = rotation_from_rpy(x0[3], x0[4], x0[5]);
+        let u = Vector3::new(1.0, -2.0, 0.5).normalize();
+        let r = Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(u), 0.2) * r0;
+        let e = pose_error(&Vector3::new(0.31, 0.0, 0.45), &r, &x0);
+        assert!((Vector3::new(e[3], e[4], e[5]) - 0.2 * u).norm() < 1e-14);
+        let x = pose_plus(&x0, &e);
+        let back = pose_error(
+            &Vector3::new(x[0], x[1], x[2]),
+            &rotation_from_rpy(x[3], x[4], x[5]),
+            &x0,
+        );
+        assert!((back - e).norm() < 1e-13);
+    }
+}
