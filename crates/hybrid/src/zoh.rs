@@ -50,7 +50,7 @@ pub struct Zoh2 {
 impl Default for Zoh2 {
     fn default() -> Self {
         Zoh2 {
-            key: [f64::NAN; 4],
+            key: [0.0; 4], // m = 0 never matches (Md > 0): recomputed at first use
             phi: [[1.0, 0.0], [0.0, 1.0]],
         }
     }
