@@ -5,10 +5,11 @@
 //! Equation of motion (sign convention of Gaz et al.): `M(q) q'' + C(q, q') q' + g(q) = tau`
 //! (friction, see [`crate::friction`], is not included here).
 
-use nalgebra::{Cholesky, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix6, Vector3, Vector6};
 
 use crate::error::check_finite;
 use crate::kinematics::{body_terms, fill_jacobian, placements};
+use crate::linalg::Cholesky;
 use crate::spatial::{Force, Motion};
 use crate::{Data, Matrix7, Panda, PandaError, Vector7};
 
@@ -200,6 +201,6 @@ pub fn forward_dynamics(
     check_finite("dq", dq)?;
     check_finite("tau", tau)?;
     dynamics_terms(model, data, q, dq);
-    let chol = Cholesky::new(data.mass).ok_or(PandaError::SingularMassMatrix)?;
+    let chol = Cholesky::new(&data.mass).ok_or(PandaError::SingularMassMatrix)?;
     Ok(chol.solve(&(tau - data.coriolis - data.gravity)))
 }

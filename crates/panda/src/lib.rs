@@ -22,6 +22,7 @@ mod dynamics;
 mod error;
 mod friction;
 mod kinematics;
+mod linalg;
 mod model;
 pub mod params;
 mod spatial;
