@@ -174,8 +174,9 @@ pub fn coriolis_matrix(
         bc[k] = (v.cross_force_matrix() * i6 - i6 * v.cross_matrix() + iv.bar_matrix()) * 0.5;
     }
     for k in (0..6).rev() {
-        ic[k] = ic[k] + ic[k + 1];
-        bc[k] = bc[k] + bc[k + 1];
+        let (next_i, next_b) = (ic[k + 1], bc[k + 1]);
+        ic[k] += next_i;
+        bc[k] += next_b;
     }
     let mut c = Matrix7::zeros();
     for j in 0..7 {

@@ -12,6 +12,19 @@
 //! `[x, y, z, roll, pitch, yaw]` with `R = Rz(yaw) Ry(pitch) Rx(roll)`; twists and Jacobian rows
 //! `[linear; angular]` at the TCP in the base frame;
 //! `M(q) q'' + C(q, q') q' + g(q) + tau_f(q') = tau`.
+//!
+//! ```
+//! use panda::{CartesianInertia, Data, Panda, Vector7, cartesian_inertia, compute_all_terms};
+//!
+//! let model = Panda::gaz2019(); // with the Franka Hand
+//! let mut data = Data::new(&model);
+//! let q = Vector7::from(panda::READY_POSE);
+//! let dq = Vector7::repeat(0.1);
+//! compute_all_terms(&model, &mut data, &q, &dq)?;
+//! let mx = cartesian_inertia(&data, CartesianInertia::Pseudoinverse)?; // paper eq. 5
+//! assert!(data.pose[2] > 0.4 && mx[(2, 2)] > 0.0);
+//! # Ok::<(), panda::PandaError>(())
+//! ```
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

@@ -19,7 +19,8 @@ impl<const N: usize> Cholesky<N> {
             for k in 0..j {
                 d -= l[(j, k)] * l[(j, k)];
             }
-            if !(d > 0.0) {
+            // also rejects NaN
+            if d.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
                 return None;
             }
             let ljj = d.sqrt();

@@ -150,7 +150,7 @@ fn set_block(m: &mut Matrix6<f64>, r: usize, c: usize, b: &Matrix3<f64>) {
 impl Motion {
     /// As a 6-vector `[w; v]`.
     #[inline]
-    pub fn to_vector(&self) -> Vector6<f64> {
+    pub fn to_vector(self) -> Vector6<f64> {
         Vector6::new(self.w.x, self.w.y, self.w.z, self.v.x, self.v.y, self.v.z)
     }
     /// The matrix of `self x` (motion cross product): `[[S(w), 0], [S(v), S(w)]]`.
