@@ -102,6 +102,26 @@ proptest! {
         prop_assert!(rel(&(c * dq), &terms.coriolis) < 1e-12);
     }
 
+    /// The Coriolis matrix equals the Christoffel-symbol form
+    /// `C_ij = sum_k 1/2 (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) q'_k`, with dM/dq_k by central
+    /// finite differences.
+    #[test]
+    fn coriolis_matrix_is_christoffel_form(q in q_strategy(), dq in dq_strategy()) {
+        let m = model();
+        let mut d = Data::new(&m);
+        let h = 1e-6;
+        let dm: [Matrix7; 7] = core::array::from_fn(|k| {
+            let mp = *crba(&m, &mut d, &(q + Vector7::ith(k, h))).unwrap();
+            let mm = *crba(&m, &mut d, &(q - Vector7::ith(k, h))).unwrap();
+            (mp - mm) / (2.0 * h)
+        });
+        let christoffel = Matrix7::from_fn(|i, j| {
+            (0..7).map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * dq[k]).sum()
+        });
+        let c = coriolis_matrix(&m, &mut d, &q, &dq).unwrap();
+        prop_assert!((c - christoffel).amax() < 1e-7, "{}", (c - christoffel).amax());
+    }
+
     /// rnea(q, q', q'') = M q'' + C q' + g with M, C q', g from compute_all_terms, and
     /// forward_dynamics inverts rnea.
     #[test]
