@@ -1,1 +1,60 @@
 //! Generic FMI 2.0 Co-Simulation slave (exporter) layer.
+//!
+//! A model implements [`Model`] (plain data + `exit_initialization` + `do_step`) and
+//! describes its interface once in a [`Table`] of [`Variable`]s; [`export_fmu!`] then
+//! exports every FMI 2.0 function. From the same table come the get/set dispatch,
+//! modelDescription.xml ([`model_description`]) and documentation/index.html
+//! ([`documentation`]). The state machine of the standard is the table in [`state`].
+//!
+//! ```ignore
+//! #[derive(Clone, serde::Serialize, serde::Deserialize)]
+//! struct Gain { u: f64, y: f64, k: f64 }
+//!
+//! impl fmi2_slave::Model for Gain {
+//!     const MODEL_NAME: &'static str = "Gain";
+//!     const MODEL_IDENTIFIER: &'static str = "Gain";
+//!     const DESCRIPTION: &'static str = "y = k u, delayed by one step";
+//!     fn variables() -> Table<Self> {
+//!         let mut t = Table::new();
+//!         t.real(1, "u", |m: &mut Self, _| &mut m.u).input();
+//!         t.real(2, "y", |m: &mut Self, _| &mut m.y).output();
+//!         t.real(3, "k", |m: &mut Self, _| &mut m.k).tunable().range(-10.0, 10.0);
+//!         t
+//!     }
+//!     fn new() -> Self { Gain { u: 0.0, y: 0.0, k: 1.0 } }
+//!     fn exit_initialization(&mut self, _: &Experiment) -> Result<(), ModelError> { Ok(()) }
+//!     fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), StepError> { self.y = self.k * self.u; Ok(()) }
+//! }
+//! fmi2_slave::export_fmu!(Gain);
+//! ```
+
+pub mod abi;
+mod export;
+pub mod ffi;
+mod fmu_state;
+pub mod golden;
+mod html;
+mod instance;
+pub mod logging;
+mod model;
+#[cfg(feature = "pack")]
+pub mod pack;
+pub mod state;
+mod variables;
+mod xml;
+
+pub use html::documentation;
+pub use model::{DefaultExperiment, Experiment, Model, ModelError, StepError};
+pub use variables::{
+    Causality, EnumType, FmiEnum, Initial, Table, Type, Unit, Value, Variability, Variable, Vars, units,
+};
+pub use xml::{fnv1a_128, guid_of, model_description, validate};
+
+#[doc(hidden)]
+pub mod __private {
+    pub use crate::abi;
+    pub use crate::state::Function;
+    pub use serde;
+    #[cfg(feature = "export")]
+    pub use fmi_sys::fmi2 as sys;
+}

@@ -1,0 +1,570 @@
+//! The bodies of the exported C functions, generic over the model. The `export_fmu!` macro
+//! defines the `#[no_mangle]` symbols and forwards here.
+//!
+//! Every entry point: checks the instance pointer (NULL or not a live instance: `fmi2Error`),
+//! checks the state against [`Function::allowed`] (else: log, `fmi2Error`), runs the body
+//! inside `catch_unwind` (a panic becomes `fmi2Fatal` with a message and the instance enters
+//! `Fatal`; nothing unwinds into the caller), logs an `Err` and enters `Error`.
+
+#![allow(clippy::missing_safety_doc)]
+
+use std::any::Any;
+use std::ffi::{CStr, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+
+use crate::ffi::*;
+use crate::fmu_state::Snapshot;
+use crate::instance::{INSTANCE_MAGIC, Instance};
+use crate::logging::Logger;
+use crate::model::Model;
+use crate::state::{Function, State};
+
+const ERROR: fmi2Status = Status::Error as fmi2Status;
+const FATAL: fmi2Status = Status::Fatal as fmi2Status;
+
+fn panic_message(payload: &(dyn Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "(no message)".to_string()
+    }
+}
+
+/// The live instance behind `c`, if it is one.
+unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    let p = c as *mut Instance<M>;
+    if p.is_null() || !p.is_aligned() {
+        return None;
+    }
+    // SAFETY: the environment passes a pointer returned by fmi2Instantiate; the magic
+    // number rejects freed or foreign pointers that still point to readable memory.
+    let inst = unsafe { &mut *p };
+    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+}
+
+/// Runs `body` for `f` on the instance `c` with the state check, logging and panic guard.
+unsafe fn call<M: Model>(
+    c: fmi2Component,
+    f: Function,
+    body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
+) -> fmi2Status {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let Some(inst) = (unsafe { instance::<M>(c) }) else {
+            return ERROR;
+        };
+        if !f.supported() {
+            return fail(inst, format!("{}: not supported by this FMU (FMI 2.0 Co-Simulation only; see the capability flags in modelDescription.xml)", f.name()));
+        }
+        if !f.allowed().contains(inst.state) {
+            return fail(inst, format!("{}: illegal call sequence: not allowed in state {}", f.name(), inst.state.name()));
+        }
+        inst.logger.debug(|| format!("{} in state {}", f.name(), inst.state.name()));
+        match body(inst) {
+            Ok(status) => status as fmi2Status,
+            Err(msg) => fail(inst, msg),
+        }
+    }));
+    match result {
+        Ok(status) => status,
+        Err(payload) => {
+            let msg = format!("{}: panic in the model: {}", f.name(), panic_message(payload.as_ref()));
+            if let Some(inst) = unsafe { instance::<M>(c) } {
+                inst.state = State::Fatal;
+                let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.log(Status::Fatal, &msg)));
+            }
+            FATAL
+        }
+    }
+}
+
+/// Logs `msg` as an error and enters `Error` (unless already `Fatal`).
+fn fail<M: Model>(inst: &mut Instance<M>, msg: String) -> fmi2Status {
+    inst.logger.log(Status::Error, &msg);
+    if inst.state != State::Fatal {
+        inst.state = State::Error;
+    }
+    ERROR
+}
+
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(format!("argument {what} is NULL"))
+    } else {
+        // SAFETY: the caller passes an array of n elements (FMI calling convention).
+        Ok(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        Err(format!("argument {what} is NULL"))
+    } else {
+        // SAFETY: as above, writable.
+        Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+unsafe fn string<'a>(p: fmi2String) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: FMI strings are NUL-terminated.
+        unsafe { CStr::from_ptr(p) }.to_str().ok()
+    }
+}
+
+fn ctx(f: Function, r: Result<Status, String>) -> Result<Status, String> {
+    r.map_err(|e| if e.starts_with("fmi2") { e } else { format!("{}: {e}", f.name()) })
+}
+
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `resourceLocation` as a local path: `file:///p`, `file://localhost/p` and `file:/p`,
+/// percent-decoded.
+pub fn resource_path(uri: &str) -> Option<PathBuf> {
+    let rest = uri.strip_prefix("file://localhost/").map(|r| format!("/{r}"))
+        .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
+        .or_else(|| uri.strip_prefix("file:/").filter(|r| !r.starts_with('/')).map(|r| format!("/{r}")))?;
+    let bytes = rest.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' && i + 2 < bytes.len() {
+            let hex = std::str::from_utf8(&bytes[i + 1..i + 3]).ok();
+            if let Some(b) = hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
+                out.push(b);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(bytes[i]);
+        i += 1;
+    }
+    Some(PathBuf::from(String::from_utf8(out).ok()?))
+}
+
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: checked for NULL; the struct is copied, the environment may free it.
+        let callbacks = unsafe { *functions };
+        let name = unsafe { string(instance_name) }.unwrap_or("");
+        let logger = Logger::new(callbacks, if name.is_empty() { "?" } else { name }, logging_on != 0);
+        let fail = |msg: String| {
+            logger.log(Status::Error, &format!("fmi2Instantiate: {msg}"));
+            std::ptr::null_mut()
+        };
+        if name.trim().is_empty() {
+            return fail("instanceName must be a non-empty string".into());
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            return fail(format!("fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"));
+        }
+        let table = M::variables();
+        if let Err(e) = crate::xml::validate::<M>(&table) {
+            return fail(format!("invalid variable table: {e}"));
+        }
+        let own_guid = crate::xml::guid_of::<M>(&table);
+        match unsafe { string(guid) } {
+            Some(g) if g == own_guid => {}
+            Some(g) => {
+                return fail(format!("fmuGUID {g} does not match this FMU's GUID {own_guid}: the modelDescription.xml belongs to another build"));
+            }
+            None => return fail("fmuGUID is NULL".into()),
+        }
+        let resources = match unsafe { string(resource_location) } {
+            None => {
+                logger.log(Status::Warning, "fmi2Instantiate: fmuResourceLocation is NULL; the model gets no resources folder");
+                None
+            }
+            Some(uri) => match resource_path(uri) {
+                Some(p) => Some(p),
+                None => {
+                    logger.log(Status::Warning, &format!("fmi2Instantiate: fmuResourceLocation `{uri}` is not a file URI; ignored"));
+                    None
+                }
+            },
+        };
+        match Instance::<M>::new(logger, own_guid, table, resources) {
+            Ok(inst) => {
+                inst.logger.debug(|| format!("fmi2Instantiate: {} instance `{name}`", M::MODEL_IDENTIFIER));
+                Box::into_raw(Box::new(inst)) as fmi2Component
+            }
+            Err(msg) => {
+                // The logger moved into the failed constructor; log through a fresh copy.
+                Logger::new(callbacks, name, true).log(Status::Error, &format!("fmi2Instantiate: {msg}"));
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`: frees in every state (also `Fatal`, so the environment can release
+/// the memory; the standard's table leaves `Fatal` open).
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if let Some(inst) = unsafe { instance::<M>(c) } {
+            inst.logger.debug(|| format!("fmi2FreeInstance in state {}", inst.state.name()));
+            inst.magic = 0;
+            // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is live (magic).
+            drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+        }
+    }));
+}
+
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SetDebugLogging, |inst| {
+            let cats = slice(categories, n, "categories[]")?;
+            let mut names = Vec::with_capacity(n);
+            for &p in cats {
+                names.push(string(p).ok_or("a category is NULL or not UTF-8")?);
+            }
+            inst.logger.set_debug_logging(on != 0, &names)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: fmi2Boolean,
+    stop_time: f64,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SetupExperiment, |inst| {
+            inst.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )
+        })
+    }
+}
+
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { call::<M>(c, Function::EnterInitializationMode, |i| i.enter_initialization_mode()) }
+}
+
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { call::<M>(c, Function::ExitInitializationMode, |i| i.exit_initialization_mode()) }
+}
+
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { call::<M>(c, Function::Terminate, |i| i.terminate()) }
+}
+
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { call::<M>(c, Function::Reset, |i| i.reset()) }
+}
+
+macro_rules! getter {
+    ($fn:ident, $method:ident, $f:expr, $t:ty) => {
+        pub unsafe fn $fn<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut $t) -> fmi2Status {
+            unsafe {
+                call::<M>(c, $f, |inst| {
+                    let vrs = slice(vr, n, "vr[]")?;
+                    let out = slice_mut(value, n, "value[]")?;
+                    ctx($f, inst.$method(vrs, out))
+                })
+            }
+        }
+    };
+}
+getter!(get_real, get_real, Function::GetReal, f64);
+getter!(get_integer, get_integer, Function::GetInteger, fmi2Integer);
+getter!(get_boolean, get_boolean, Function::GetBoolean, fmi2Boolean);
+
+macro_rules! setter {
+    ($fn:ident, $method:ident, $f:expr, $t:ty) => {
+        pub unsafe fn $fn<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const $t) -> fmi2Status {
+            unsafe {
+                call::<M>(c, $f, |inst| {
+                    let vrs = slice(vr, n, "vr[]")?;
+                    let values = slice(value, n, "value[]")?;
+                    ctx($f, inst.$method(vrs, values))
+                })
+            }
+        }
+    };
+}
+setter!(set_real, set_real, Function::SetReal, f64);
+setter!(set_integer, set_integer, Function::SetInteger, fmi2Integer);
+setter!(set_boolean, set_boolean, Function::SetBoolean, fmi2Boolean);
+
+pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::GetString, |inst| {
+            let vrs = slice(vr, n, "vr[]")?;
+            let out = slice_mut(value, n, "value[]")?;
+            let strings = inst.get_string(vrs)?;
+            for (o, s) in out.iter_mut().zip(strings) {
+                *o = s.as_ptr();
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SetString, |inst| {
+            let vrs = slice(vr, n, "vr[]")?;
+            let values: Vec<Option<&str>> = slice(value, n, "value[]")?.iter().map(|&p| string(p)).collect();
+            inst.set_string(vrs, &values)
+        })
+    }
+}
+
+unsafe fn snapshot<'a, M: Model>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, String> {
+    let p = s as *mut Snapshot<M>;
+    if p.is_null() || !p.is_aligned() {
+        return Err("FMUstate is NULL".into());
+    }
+    // SAFETY: a pointer returned by fmi2GetFMUstate/fmi2DeSerializeFMUstate; the magic and
+    // the GUID tag reject freed states and states of other FMUs.
+    let snap = unsafe { &mut *p };
+    if snap.is_valid_for(&inst.guid) { Ok(snap) } else { Err("FMUstate is not a live FMU state of this FMU".into()) }
+}
+
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::GetFMUstate, |inst| {
+            if state.is_null() {
+                return Err("fmi2GetFMUstate: argument FMUstate is NULL".into());
+            }
+            let fresh = Snapshot::capture(inst);
+            if (*state).is_null() {
+                *state = Box::into_raw(Box::new(fresh)) as fmi2FMUstate;
+            } else {
+                // Section 2.1.8: a non-NULL *FMUstate is a previous state to reuse.
+                *snapshot::<M>(inst, *state).map_err(|e| format!("fmi2GetFMUstate: {e}"))? = fresh;
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SetFMUstate, |inst| {
+            let snap = snapshot::<M>(inst, state).map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
+            snap.restore(inst);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::FreeFMUstate, |inst| {
+            if state.is_null() {
+                return Err("fmi2FreeFMUstate: argument FMUstate is NULL".into());
+            }
+            if (*state).is_null() {
+                return Ok(Status::Ok);
+            }
+            let snap = snapshot::<M>(inst, *state).map_err(|e| format!("fmi2FreeFMUstate: {e}"))?;
+            snap.invalidate();
+            drop(Box::from_raw(*state as *mut Snapshot<M>));
+            *state = std::ptr::null_mut();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SerializedFMUstateSize, |inst| {
+            if size.is_null() {
+                return Err("fmi2SerializedFMUstateSize: argument size is NULL".into());
+            }
+            let snap = snapshot::<M>(inst, state).map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
+            *size = snap.bytes(&inst.guid).map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?.len();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SerializeFMUstate, |inst| {
+            let snap = snapshot::<M>(inst, state).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
+            let bytes = snap.bytes(&inst.guid).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
+            if size != bytes.len() {
+                return Err(format!("fmi2SerializeFMUstate: size = {size}, but the state has {} bytes (fmi2SerializedFMUstateSize)", bytes.len()));
+            }
+            let out = slice_mut(out as *mut u8, size, "serializedState[]")?;
+            out.copy_from_slice(bytes);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::DeSerializeFMUstate, |inst| {
+            if state.is_null() {
+                return Err("fmi2DeSerializeFMUstate: argument FMUstate is NULL".into());
+            }
+            let bytes = slice(bytes as *const u8, size, "serializedState[]")?;
+            let fresh = Snapshot::<M>::from_bytes(bytes, &inst.guid).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
+            if (*state).is_null() {
+                *state = Box::into_raw(Box::new(fresh)) as fmi2FMUstate;
+            } else {
+                *snapshot::<M>(inst, *state).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))? = fresh;
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Every function the FMU does not support: logs and returns `fmi2Error`.
+pub unsafe fn unsupported<M: Model>(c: fmi2Component, f: Function) -> fmi2Status {
+    debug_assert!(!f.supported());
+    unsafe { call::<M>(c, f, |_| Ok(Status::Error)) }
+}
+
+pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_fmu_state_prior: fmi2Boolean) -> fmi2Status {
+    unsafe { call::<M>(c, Function::DoStep, |inst| inst.do_step(t, h)) }
+}
+
+/// `fmi2CancelStep`: only allowed in `StepInProgress`, which is never entered.
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { call::<M>(c, Function::CancelStep, |_| Ok(Status::Ok)) }
+}
+
+fn kind_name(kind: fmi2StatusKind) -> String {
+    match kind {
+        FMI2_DO_STEP_STATUS => "fmi2DoStepStatus".into(),
+        FMI2_PENDING_STATUS => "fmi2PendingStatus".into(),
+        FMI2_LAST_SUCCESSFUL_TIME => "fmi2LastSuccessfulTime".into(),
+        FMI2_TERMINATED => "fmi2Terminated".into(),
+        k => format!("fmi2StatusKind {k}"),
+    }
+}
+
+/// A status kind the typed function does not answer: `fmi2Discard` (section 4.2.3).
+fn no_such_status<M: Model>(inst: &Instance<M>, f: Function, kind: fmi2StatusKind) -> Result<Status, String> {
+    inst.logger.log(Status::Discard, &format!("{}: {} is not available from this function{}", f.name(), kind_name(kind),
+        if kind == FMI2_PENDING_STATUS { " (fmi2DoStep never returns fmi2Pending)" } else { "" }));
+    Ok(Status::Discard)
+}
+
+unsafe fn out<'a, T>(p: *mut T, f: Function) -> Result<&'a mut T, String> {
+    // SAFETY: checked for NULL; the environment passes a writable location.
+    unsafe { p.as_mut() }.ok_or_else(|| format!("{}: argument value is NULL", f.name()))
+}
+
+/// `fmi2GetStatus(fmi2DoStepStatus)`: the status of the last (synchronous) `fmi2DoStep`.
+pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    let f = Function::GetStatus;
+    unsafe {
+        call::<M>(c, f, |inst| match kind {
+            FMI2_DO_STEP_STATUS => {
+                *out(value, f)? = inst.last_step as fmi2Status;
+                Ok(Status::Ok)
+            }
+            k => no_such_status(inst, f, k),
+        })
+    }
+}
+
+/// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`: the end of the last completed step.
+pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut f64) -> fmi2Status {
+    let f = Function::GetRealStatus;
+    unsafe {
+        call::<M>(c, f, |inst| match kind {
+            FMI2_LAST_SUCCESSFUL_TIME => {
+                *out(value, f)? = inst.time;
+                Ok(Status::Ok)
+            }
+            k => no_such_status(inst, f, k),
+        })
+    }
+}
+
+pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+    unsafe { call::<M>(c, Function::GetIntegerStatus, |inst| no_such_status(inst, Function::GetIntegerStatus, kind)) }
+}
+
+/// `fmi2GetBooleanStatus(fmi2Terminated)`: whether the model asked to end the simulation.
+pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    let f = Function::GetBooleanStatus;
+    unsafe {
+        call::<M>(c, f, |inst| match kind {
+            FMI2_TERMINATED => {
+                *out(value, f)? = i32::from(inst.terminate_requested);
+                Ok(Status::Ok)
+            }
+            k => no_such_status(inst, f, k),
+        })
+    }
+}
+
+pub unsafe fn get_string_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+    unsafe { call::<M>(c, Function::GetStringStatus, |inst| no_such_status(inst, Function::GetStringStatus, kind)) }
+}
+
+/// What [`describe`] returns.
+pub const DESCRIBE_MODEL_DESCRIPTION: u32 = 0;
+pub const DESCRIBE_DOCUMENTATION: u32 = 1;
+pub const DESCRIBE_MODEL_IDENTIFIER: u32 = 2;
+/// The table's validation error (empty when valid).
+pub const DESCRIBE_ERROR: u32 = 3;
+/// Name of the exported [`describe`] symbol, read by the packer.
+pub const DESCRIBE_SYMBOL: &str = "fmi2slave_describe";
+
+/// `fmi2slave_describe(kind, buf, len)`: writes up to `len` bytes of the document `kind`
+/// into `buf` and returns its full length (call with `len = 0` first to size the buffer);
+/// `usize::MAX` for an unknown kind or a panic.
+pub unsafe fn describe<M: Model>(kind: u32, buf: *mut c_char, len: usize) -> usize {
+    catch_unwind(|| {
+        let text = match kind {
+            DESCRIBE_MODEL_DESCRIPTION => crate::xml::model_description::<M>().unwrap_or_default(),
+            DESCRIBE_DOCUMENTATION => crate::html::documentation::<M>(),
+            DESCRIBE_MODEL_IDENTIFIER => M::MODEL_IDENTIFIER.to_string(),
+            DESCRIBE_ERROR => crate::xml::model_description::<M>().err().unwrap_or_default(),
+            _ => return usize::MAX,
+        };
+        if !buf.is_null() {
+            let n = text.len().min(len);
+            // SAFETY: the caller passes a buffer of `len` bytes.
+            unsafe { std::ptr::copy_nonoverlapping(text.as_ptr(), buf as *mut u8, n) };
+        }
+        text.len()
+    })
+    .unwrap_or(usize::MAX)
+}

@@ -1,0 +1,107 @@
+//! The trait a model implements to become an FMU.
+
+use std::path::Path;
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use crate::variables::Table;
+
+/// `DefaultExperiment` of modelDescription.xml (section 2.2.5); `None` leaves an attribute out.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct DefaultExperiment {
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub step_size: Option<f64>,
+}
+
+impl DefaultExperiment {
+    pub const NONE: DefaultExperiment =
+        DefaultExperiment { start_time: None, stop_time: None, tolerance: None, step_size: None };
+}
+
+/// What `fmi2SetupExperiment` told the FMU, handed to [`Model::exit_initialization`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+/// A model failure outside a step (instantiation, initialization, parameter validation);
+/// becomes `fmi2Error` with this message.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct ModelError(pub String);
+
+impl ModelError {
+    pub fn new(message: impl Into<String>) -> Self {
+        ModelError(message.into())
+    }
+}
+
+/// Why `do_step` did not complete (section 4.2.2, return values of `fmi2DoStep`).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StepError {
+    /// `fmi2Discard`: the step was not computed; the master may retry (for example with a
+    /// smaller step after `fmi2SetFMUstate`). `fmi2LastSuccessfulTime` is the step's start.
+    #[error("{0}")]
+    Discard(String),
+    /// `fmi2Discard` with `fmi2Terminated` = true: the model wants the simulation to end.
+    #[error("{0}")]
+    Terminate(String),
+    /// `fmi2Error`: the instance cannot continue.
+    #[error("{0}")]
+    Error(String),
+}
+
+/// A Co-Simulation model. Implement it, describe the variables in [`Model::variables`],
+/// and export the FMU with [`export_fmu!`](crate::export_fmu).
+///
+/// The model is plain data: the values behind all variables plus its internal state. The
+/// layer clones it for `fmi2GetFMUstate` and serializes it (serde, binary) for
+/// `fmi2SerializeFMUstate`, so `Clone` and serde must capture the complete state.
+pub trait Model: Clone + Send + Serialize + DeserializeOwned + Sized + 'static {
+    /// `modelName`.
+    const MODEL_NAME: &'static str;
+    /// `modelIdentifier`: the library and .fmu file name.
+    const MODEL_IDENTIFIER: &'static str;
+    /// `description`.
+    const DESCRIPTION: &'static str;
+    const AUTHOR: &'static str = "";
+    /// The model's `version` attribute.
+    const VERSION: &'static str = "";
+    const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment::NONE;
+    /// False: outputs after `fmi2DoStep(t, h)` depend only on inputs set before the step, and
+    /// ModelStructure declares the outputs with `dependencies=""`.
+    const DIRECT_FEEDTHROUGH: bool = false;
+    const CAN_HANDLE_VARIABLE_COMMUNICATION_STEP_SIZE: bool = true;
+
+    /// The variable table (value references unique over all types).
+    fn variables() -> Table<Self>;
+
+    /// A model with every variable at its start value (the XML's `start` attributes are read
+    /// from it).
+    fn new() -> Self;
+
+    /// Called by `fmi2Instantiate` and `fmi2Reset` with the unpacked `resources/` folder.
+    fn instantiated(&mut self, _resources: Option<&Path>) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// `fmi2ExitInitializationMode`: validate the parameters together, set up the state and
+    /// the outputs at the start time.
+    fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), ModelError>;
+
+    /// Called before the next step after tunable parameters were set between steps.
+    fn parameters_changed(&mut self) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Advance from `t` to `t + h`, with the inputs set before the call.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError>;
+
+    /// `fmi2Terminate`.
+    fn terminate(&mut self) {}
+}
