@@ -6,7 +6,11 @@ use crate::spatial::{Force, Inertia, Motion};
 use crate::{Matrix6x7, Matrix7, Panda, Vector7};
 
 /// Results of the last evaluation. Which fields are current depends on the function called:
-/// [`crate::compute_all_terms`] fills all of them.
+/// [`crate::compute_all_terms`] fills all of them; [`crate::forward_kinematics`] the placements,
+/// `tcp`, `tcp_rotation` and `pose`; [`crate::jacobian`] also `jacobian`; [`crate::crba`] and
+/// [`crate::gravity_torques`] `rotations`, `positions`, `mass` and `gravity`;
+/// [`crate::forward_dynamics`] `rotations`, `positions`, `mass`, `coriolis` and `gravity`;
+/// [`crate::rnea`] and [`crate::coriolis_matrix`] only `rotations` and `positions`.
 #[derive(Clone, Debug)]
 pub struct Data {
     /// Orientation of DH frames 1..7 (index 0..6) and of the flange F (index 7) in the base frame.

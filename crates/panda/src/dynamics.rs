@@ -8,7 +8,7 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 
 use crate::error::check_finite;
-use crate::kinematics::{body_terms, fill_jacobian, placements};
+use crate::kinematics::{body_terms, fill_jacobian, placements, tcp_terms};
 use crate::linalg::Cholesky;
 use crate::spatial::{Force, Motion};
 use crate::{Data, Matrix7, Panda, PandaError, Vector7};
@@ -68,7 +68,12 @@ fn composite_terms(model: &Panda, data: &mut Data) {
             data.mass[(i, j)] = m;
             data.mass[(j, i)] = m;
         }
-        data.gravity[j] = data.axes[j].dot(&ic.mul(&a_g));
+        // I^c_j (0, -g): moment h x (-g), force -m g
+        let f_g = Force {
+            n: ic.h.cross(&a_g.v),
+            f: a_g.v * ic.m,
+        };
+        data.gravity[j] = data.axes[j].dot(&f_g);
     }
 }
 
@@ -95,6 +100,7 @@ pub fn compute_all_terms(
     check_finite("q", q)?;
     check_finite("dq", dq)?;
     dynamics_terms(model, data, q, dq);
+    tcp_terms(model, data);
     fill_jacobian(data);
     let p = data.tcp.translation.vector;
     let v = data.velocities[6];

@@ -7,7 +7,7 @@ use crate::error::check_finite;
 use crate::spatial::{Inertia, Motion};
 use crate::{Data, Matrix6x7, Panda, PandaError, Vector7};
 
-/// Placements of frames 1..7, the flange and the TCP (no input check).
+/// Placements of frames 1..7 and the flange (no input check).
 pub(crate) fn placements(model: &Panda, data: &mut Data, q: &Vector7) {
     let mut r = Matrix3::identity();
     let mut p = Vector3::zeros();
@@ -30,6 +30,11 @@ pub(crate) fn placements(model: &Panda, data: &mut Data, q: &Vector7) {
     let r_f = r * model.flange_rotation;
     data.rotations[7] = r_f;
     data.positions[7] = p_f;
+}
+
+/// TCP transform and pose vector from the flange placement (requires [`placements`]).
+pub(crate) fn tcp_terms(model: &Panda, data: &mut Data) {
+    let (r_f, p_f) = (data.rotations[7], data.positions[7]);
     let r_tcp = r_f * model.tcp.rotation.to_rotation_matrix().into_inner();
     let p_tcp = p_f + r_f * model.tcp.translation.vector;
     data.tcp_rotation = r_tcp;
@@ -75,6 +80,7 @@ pub(crate) fn fill_jacobian(data: &mut Data) {
 pub fn forward_kinematics(model: &Panda, data: &mut Data, q: &Vector7) -> Result<(), PandaError> {
     check_finite("q", q)?;
     placements(model, data, q);
+    tcp_terms(model, data);
     Ok(())
 }
 
