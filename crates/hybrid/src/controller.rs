@@ -24,11 +24,11 @@ use crate::admittance::f_adm;
 use crate::estimator::{EstimatorSettings, StiffnessEstimator};
 use crate::impedance;
 use crate::init::{self, InitInputs};
-use crate::orientation::{pose_error, pose_plus, rotation_from_rpy};
+use crate::orientation::{pose_error_r0, pose_plus_r0, rotation_from_rpy};
 use crate::params::{NStiffness, ParamError, Params, RobotMode, SwitchInit};
 use crate::switching::{Clock, Event, Laws, Phase};
 use crate::torque;
-use crate::zoh::{Zoh2, first_order_step, lowpass_alpha};
+use crate::zoh::{Zoh2, flush, lowpass_alpha};
 
 /// Inputs of one tick (INTERFACE.md HybridController inputs).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -453,21 +453,22 @@ impl Controller {
 
         let mut s = self.state.clone();
         // 3. gains in force
-        if s.started {
+        if s.started && s.gains != Gains::of(p) {
             let alpha = if p.gain_filter_tau > 0.0 {
                 1.0 - (-dt / p.gain_filter_tau).exp()
             } else {
                 1.0
             };
             s.gains.approach(p, alpha);
-        } else {
+        } else if !s.started {
             s.gains = Gains::of(p);
         }
         let g = s.gains;
         let dd = g.dd();
 
         // 4. errors, F_IMP, derivative estimates
-        let e = pose_error(&pos, &rot, &u.x0);
+        let r0 = rotation_from_rpy(u.x0[3], u.x0[4], u.x0[5]);
+        let e = pose_error_r0(&pos, &rot, &u.x0, &r0);
         let ev = vel - u.dx0;
         let f_imp = impedance::f_imp(&mx, &g.md, &g.kd, &dd, &e, &ev, &u.ddx0, &u.f_ext, &jdq);
         if s.started {
@@ -476,6 +477,8 @@ impl Controller {
             let raw_df = (f_imp - s.prev_f_imp) / dt;
             s.acc += (raw_acc - s.acc) * alpha;
             s.df_imp += (raw_df - s.df_imp) * alpha;
+            s.acc.apply(|v| *v = flush(*v));
+            s.df_imp.apply(|v| *v = flush(*v));
         }
         s.prev_dx = vel;
         s.prev_f_imp = f_imp;
@@ -617,12 +620,12 @@ impl Controller {
                 (d.e_d, d.de_d) = d.zoh.step(d.e_d, d.de_d, u.f_ext[i]);
             } else {
                 let u15 = (f_imp[i] + kp * e[i] + kv * ev[i]) / kv;
-                d.e_d_diff = first_order_step(d.e_d_diff, u15, kp / kv, dt);
+                d.e_d_diff = d.zoh.first_order(d.e_d_diff, u15, kp / kv, dt);
             }
             (d.e_ref, d.de_ref) = d.zoh.step(d.e_ref, d.de_ref, u.f_ext[i]);
         }
-        out.x_d = pose_plus(&u.x0, &e_d_shown);
-        out.x_ref = pose_plus(&u.x0, &e_ref_now);
+        out.x_d = pose_plus_r0(&u.x0, &e_d_shown, &r0);
+        out.x_ref = pose_plus_r0(&u.x0, &e_ref_now, &r0);
         out.p = e - e_ref_now;
 
         // 7. torque
@@ -665,7 +668,9 @@ impl Controller {
             .chain(out.delta.iter())
             .chain(out.f_jump.iter())
             .chain(out.df_jump.iter())
-            .chain(out.x.iter());
+            .chain(out.x.iter())
+            .chain(out.f_imp.iter())
+            .chain(out.n.iter());
         for v in all {
             if !v.is_finite() {
                 return Err(TickError::NonFiniteResult("outputs"));

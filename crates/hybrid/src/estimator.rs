@@ -102,6 +102,7 @@ impl StiffnessEstimator {
         if scale < 1.0 {
             p *= scale;
         }
+        p.apply(|v| *v = crate::zoh::flush(*v));
         if theta.iter().all(|v| v.is_finite()) && p.iter().all(|v| v.is_finite()) {
             self.theta = theta;
             self.p = p;

@@ -26,7 +26,17 @@ pub fn rotation_error(r: &Rotation3<f64>, r0: &Rotation3<f64>) -> Vector3<f64> {
 /// Pose error e = x - x0 (translation difference; rotation vector of R R0^T).
 pub fn pose_error(p: &Vector3<f64>, r: &Rotation3<f64>, x0: &Vector6<f64>) -> Vector6<f64> {
     let r0 = rotation_from_rpy(x0[3], x0[4], x0[5]);
-    let rot = rotation_error(r, &r0);
+    pose_error_r0(p, r, x0, &r0)
+}
+
+/// [`pose_error`] with R0 already computed from x0.
+pub fn pose_error_r0(
+    p: &Vector3<f64>,
+    r: &Rotation3<f64>,
+    x0: &Vector6<f64>,
+    r0: &Rotation3<f64>,
+) -> Vector6<f64> {
+    let rot = rotation_error(r, r0);
     Vector6::new(
         p[0] - x0[0],
         p[1] - x0[1],
@@ -40,6 +50,11 @@ pub fn pose_error(p: &Vector3<f64>, r: &Rotation3<f64>, x0: &Vector6<f64>) -> Ve
 /// The pose x0 + e: translation x0 + e, orientation exp(e_rot) R0, as `[x, y, z, r, p, y]`.
 pub fn pose_plus(x0: &Vector6<f64>, e: &Vector6<f64>) -> Vector6<f64> {
     let r0 = rotation_from_rpy(x0[3], x0[4], x0[5]);
+    pose_plus_r0(x0, e, &r0)
+}
+
+/// [`pose_plus`] with R0 already computed from x0.
+pub fn pose_plus_r0(x0: &Vector6<f64>, e: &Vector6<f64>, r0: &Rotation3<f64>) -> Vector6<f64> {
     let r = Rotation3::from_scaled_axis(Vector3::new(e[3], e[4], e[5])) * r0;
     let a = rpy(&r);
     Vector6::new(x0[0] + e[0], x0[1] + e[1], x0[2] + e[2], a[0], a[1], a[2])

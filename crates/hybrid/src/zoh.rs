@@ -45,6 +45,8 @@ pub fn second_order_phi(m: f64, d: f64, k: f64, h: f64) -> [[f64; 2]; 2] {
 pub struct Zoh2 {
     key: [f64; 4],
     phi: [[f64; 2]; 2],
+    /// Cache of `exp(-lambda h)` for [`Zoh2::first_order`]: (lambda, h, decay).
+    first: [f64; 3],
 }
 
 impl Default for Zoh2 {
@@ -52,6 +54,7 @@ impl Default for Zoh2 {
         Zoh2 {
             key: [0.0; 4], // m = 0 never matches (Md > 0): recomputed at first use
             phi: [[1.0, 0.0], [0.0, 1.0]],
+            first: [0.0, 0.0, 1.0],
         }
     }
 }
@@ -66,6 +69,15 @@ impl Zoh2 {
         }
     }
 
+    /// [`first_order_step`] with `exp(-lambda h)` cached.
+    pub fn first_order(&mut self, y: f64, u: f64, lambda: f64, h: f64) -> f64 {
+        if self.first[0] != lambda || self.first[1] != h {
+            self.first = [lambda, h, (-lambda * h).exp()];
+        }
+        let yss = u / lambda;
+        flush(yss + self.first[2] * (y - yss))
+    }
+
     /// One exact step of `m e'' + d e' + k e = f` with f constant over the tick
     /// (coefficients as last given to [`Zoh2::update`]).
     pub fn step(&self, e: f64, de: f64, f: f64) -> (f64, f64) {
@@ -74,8 +86,8 @@ impl Zoh2 {
         let y0 = e - ess;
         let p = &self.phi;
         (
-            ess + p[0][0] * y0 + p[0][1] * de,
-            p[1][0] * y0 + p[1][1] * de,
+            flush(ess + p[0][0] * y0 + p[0][1] * de),
+            flush(p[1][0] * y0 + p[1][1] * de),
         )
     }
 }
@@ -84,7 +96,13 @@ impl Zoh2 {
 /// (used by the differential initialisation, eq. 15).
 pub fn first_order_step(y: f64, u: f64, lambda: f64, h: f64) -> f64 {
     let yss = u / lambda;
-    yss + (-lambda * h).exp() * (y - yss)
+    flush(yss + (-lambda * h).exp() * (y - yss))
+}
+
+/// Values below 1e-200 in magnitude are set to 0: states decaying towards zero (free space, at
+/// rest) would otherwise become subnormal numbers, which are up to 100x slower to compute with.
+pub fn flush(x: f64) -> f64 {
+    if x.abs() < 1e-200 { 0.0 } else { x }
 }
 
 /// Smoothing coefficient of a first-order low-pass with cutoff `fc` [Hz] sampled at `h`
