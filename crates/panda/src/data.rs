@@ -15,7 +15,7 @@ use crate::{Matrix6x7, Matrix7, Panda, Vector7};
 pub struct Data {
     /// Orientation of DH frames 1..7 (index 0..6) and of the flange F (index 7) in the base frame.
     pub rotations: [Matrix3<f64>; 8],
-    /// Origin of DH frames 1..7 (index 0..6) and of the flange F (index 7) in the base frame [m].
+    /// Origin of DH frames 1..7 (index 0..6) and of the flange F (index 7) in the base frame \[m\].
     pub positions: [Vector3<f64>; 8],
     /// Orientation of the TCP in the base frame (same as `tcp.rotation`, as a matrix).
     pub tcp_rotation: Matrix3<f64>,

@@ -10,13 +10,13 @@ use crate::params;
 /// One modified-DH row (Craig): `T_{i-1,i} = RotX(alpha) TransX(a) RotZ(q + theta_offset) TransZ(d)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DhRow {
-    /// `a_{i-1}` [m].
+    /// `a_{i-1}` \[m\].
     pub a: f64,
-    /// `d_i` [m].
+    /// `d_i` \[m\].
     pub d: f64,
-    /// `alpha_{i-1}` [rad].
+    /// `alpha_{i-1}` \[rad\].
     pub alpha: f64,
-    /// `theta_offset_i` [rad].
+    /// `theta_offset_i` \[rad\].
     pub theta_offset: f64,
 }
 
@@ -36,11 +36,11 @@ impl DhRow {
 /// barycentric inertia tensor (about the CoM, axes parallel to the frame).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Link {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: f64,
-    /// Centre of mass [m] in the body frame.
+    /// Centre of mass \[m\] in the body frame.
     pub com: Vector3<f64>,
-    /// Inertia about the CoM [kg m^2], axes of the body frame.
+    /// Inertia about the CoM \[kg m^2\], axes of the body frame.
     pub inertia: Matrix3<f64>,
 }
 
@@ -85,11 +85,11 @@ pub fn inertia_from_array(v: [f64; 6]) -> Matrix3<f64> {
 /// A rigid end-effector load mounted on the flange (libfranka's `m_ee`, `F_x_Cee`, `I_ee`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Load {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: f64,
-    /// Centre of mass [m] in the flange frame F.
+    /// Centre of mass \[m\] in the flange frame F.
     pub com: Vector3<f64>,
-    /// Inertia about the CoM [kg m^2], flange axes.
+    /// Inertia about the CoM \[kg m^2\], flange axes.
     pub inertia: Matrix3<f64>,
 }
 
@@ -116,11 +116,11 @@ impl Load {
 /// `tau_f = phi1 / (1 + exp(-phi2 (dq + phi3))) - phi1 / (1 + exp(-phi2 phi3))`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Friction {
-    /// Amplitude [N m].
+    /// Amplitude \[N m\].
     pub phi1: Vector7,
-    /// Steepness [s/rad].
+    /// Steepness \[s/rad\].
     pub phi2: Vector7,
-    /// Velocity offset [rad/s].
+    /// Velocity offset \[rad/s\].
     pub phi3: Vector7,
 }
 
@@ -128,19 +128,19 @@ pub struct Friction {
 /// symmetric: `|dq| <= dq_max`, `|tau| <= tau_max`, `|dtau| <= dtau_max`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Limits {
-    /// Lower position limits [rad].
+    /// Lower position limits \[rad\].
     pub q_min: Vector7,
-    /// Upper position limits [rad].
+    /// Upper position limits \[rad\].
     pub q_max: Vector7,
-    /// Velocity limits [rad/s].
+    /// Velocity limits \[rad/s\].
     pub dq_max: Vector7,
-    /// Acceleration limits [rad/s^2].
+    /// Acceleration limits \[rad/s^2\].
     pub ddq_max: Vector7,
-    /// Jerk limits [rad/s^3].
+    /// Jerk limits \[rad/s^3\].
     pub dddq_max: Vector7,
-    /// Torque limits [N m].
+    /// Torque limits \[N m\].
     pub tau_max: Vector7,
-    /// Torque-rate limits [N m/s].
+    /// Torque-rate limits \[N m/s\].
     pub dtau_max: Vector7,
 }
 
@@ -224,7 +224,7 @@ pub struct Panda {
     pub friction: Friction,
     /// Joint limits (used only by the check helpers; evaluations do not clamp).
     pub limits: Limits,
-    /// Gravity acceleration in the base frame [m/s^2].
+    /// Gravity acceleration in the base frame \[m/s^2\].
     pub gravity: Vector3<f64>,
     // ---- cache derived from the fields above ----
     /// Links with the load merged into link 7 (what the dynamics use).
@@ -337,7 +337,7 @@ impl Panda {
     pub fn bodies(&self) -> &[Link; 7] {
         &self.bodies
     }
-    /// Total moving mass [kg] (arm and load).
+    /// Total moving mass \[kg\] (arm and load).
     pub fn total_mass(&self) -> f64 {
         self.bodies.iter().map(|b| b.mass).sum()
     }

@@ -31,11 +31,11 @@ pub struct Force {
 /// inertia `i` about the base origin (`I_c + m (|c|^2 1 - c c^T)`, parallel-axis theorem).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inertia {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub m: f64,
-    /// First moment of mass `m c` [kg m].
+    /// First moment of mass `m c` \[kg m\].
     pub h: Vector3<f64>,
-    /// Rotational inertia about the base origin [kg m^2].
+    /// Rotational inertia about the base origin \[kg m^2\].
     pub i: Matrix3<f64>,
 }
 
