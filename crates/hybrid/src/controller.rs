@@ -514,6 +514,7 @@ impl Controller {
             let laws = Laws {
                 n_mode: p.n_mode,
                 n_fixed: p.n_fixed[i],
+                switching: p.switch_dofs[i],
                 k_min: p.k_min[i],
                 k_max: p.k_max[i],
                 k_soft: p.k_soft[i],

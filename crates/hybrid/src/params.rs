@@ -123,6 +123,12 @@ pub struct Params {
     pub delta_max: f64,
     /// `n.mode`.
     pub n_mode: NMode,
+    /// `switch.dofs[1..6]` (beyond INTERFACE.md): DoFs that take part in the switching; the
+    /// others stay in impedance (n = 1) whatever the n law says. Default: the translations.
+    /// Rotational admittance with the paper's gains (Kp = 100 N m/rad, Kv = 2 sqrt(Kd Md) =
+    /// 44.7 N m s/rad) is unstable at 1 kHz on the Panda (Kv dt / m_rot ~ 0.5..2 with the
+    /// one-tick delay), so rotations are excluded unless their gains are retuned.
+    pub switch_dofs: [bool; 6],
     /// `n.fixed[1..6]`: impedance share when `n_mode = Fixed`.
     pub n_fixed: Vector6<f64>,
     /// `K_min[1..6]` [N/m]: eq. 22, n = 0 at and below.
@@ -202,6 +208,7 @@ impl Default for Params {
             delta_min: 0.01,
             delta_max: 1.0,
             n_mode: NMode::Fixed,
+            switch_dofs: [true, true, true, false, false, false],
             n_fixed: Vector6::new(1.0, 1.0, 0.5, 1.0, 1.0, 1.0),
             k_min: Vector6::new(300.0, 300.0, 300.0, 30.0, 30.0, 30.0),
             k_max: Vector6::new(2700.0, 2700.0, 2700.0, 270.0, 270.0, 270.0),

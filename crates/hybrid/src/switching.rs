@@ -50,6 +50,8 @@ pub struct Laws {
     pub n_mode: NMode,
     /// `n.fixed[i]`.
     pub n_fixed: f64,
+    /// `switch.dofs[i]`: false pins n = 1.
+    pub switching: bool,
     /// `K_min[i]`, `K_max[i]`.
     pub k_min: f64,
     /// See `k_min`.
@@ -81,6 +83,7 @@ impl Laws {
     /// admittance-to-impedance instant (and the first tick); Ott's n is only evaluated there.
     pub fn evaluate(&self, period_start: bool, current_n: f64) -> (f64, f64) {
         let n = match self.n_mode {
+            _ if !self.switching => 1.0,
             NMode::Fixed => self.n_fixed,
             NMode::Proposed => n_linear(self.k, self.k_min, self.k_max),
             NMode::Ott => {
@@ -230,6 +233,7 @@ mod tests {
         Laws {
             n_mode: NMode::Fixed,
             n_fixed: 0.5,
+            switching: true,
             k_min: 300.0,
             k_max: 2700.0,
             k_soft: 10.0,

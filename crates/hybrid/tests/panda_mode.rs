@@ -219,3 +219,24 @@ fn hybrid_z_is_continuous_and_stable() {
         assert!(r.arm.dq.norm() < 0.05);
     }
 }
+
+/// Pure admittance on the translations (n = 0; rotations in impedance, the default
+/// `switch_dofs`) settles at the force of three springs in series, Kd, Kp (inner loop) and K_env:
+/// F = K_eff K_env d / (K_eff + K_env), K_eff = Kd Kp / (Kd + Kp) (reference: the statics of
+/// eqs. 8-9 with the wall).
+#[test]
+fn translational_admittance_settles() {
+    let mut p = impedance_params();
+    p.n_fixed = Vector6::repeat(0.0);
+    let depth = 0.02;
+    let r = run(p, 3000, depth, |_, _, o| {
+        assert_eq!(o.adm, [true, true, true, false, false, false]);
+    });
+    let k_eff = 500.0 * 10000.0 / (500.0 + 10000.0);
+    let want = k_eff * K_ENV * depth / (k_eff + K_ENV);
+    let f_end = *r.f_env.last().unwrap();
+    println!("admittance: settled contact force {f_end:.5} N, predicted {want:.5} N");
+    assert!((f_end - want).abs() < 0.005 * want, "{f_end} vs {want}");
+    assert!(r.arm.dq.norm() < 1e-3);
+    assert_eq!(r.outputs.last().unwrap().tau_saturated, 0);
+}
