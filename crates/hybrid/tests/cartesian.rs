@@ -420,3 +420,63 @@ fn state_round_trip() {
     assert!(!c.started());
     assert_eq!(c.outputs(), &Outputs::default());
 }
+
+/// n.stiffness = estimated in the loop: the on-line estimate (RLS on F = K (x_s - x) - D x')
+/// reaches the true K_env = 2000 N/m of the plant within 5 % while the setpoint oscillates
+/// into the wall, the proposed n law uses it (eq. 22 at K_hat), and K_hat is held while the
+/// mass is off the wall (reference: the plant's K_env).
+#[test]
+fn estimated_stiffness_in_the_loop() {
+    let mut p = params_z(1.0, SwitchInit::Exact);
+    p.n_mode = NMode::Proposed;
+    p.n_stiffness = NStiffness::Estimated;
+    let mut last_contact_k = f64::NAN;
+    let mut held_ok = true;
+    let mut checked_off = 0;
+    run(p, 6000, |k, u, o| {
+        if o.contact[Z] {
+            last_contact_k = o.k_hat[Z];
+        } else if k > 1000 && last_contact_k.is_finite() {
+            held_ok &= o.k_hat[Z] == last_contact_k;
+            checked_off += 1;
+        }
+        if k > 3000 && o.contact[Z] && u.f_ext[Z] > 5.0 {
+            assert!(
+                (o.k_hat[Z] - 2000.0).abs() < 0.05 * 2000.0,
+                "t = {} ms: K_hat = {}",
+                k,
+                o.k_hat[Z]
+            );
+        }
+        if o.switched[Z] {
+            assert!((o.n[Z] - ((o.k_hat[Z] - 300.0) / 2400.0).clamp(0.0, 1.0)).abs() < 1e-12);
+        }
+    });
+    assert!(
+        held_ok && checked_off > 100,
+        "held {held_ok}, {checked_off} ticks off the wall"
+    );
+}
+
+/// With the derivative low-pass on (deriv.cutoff = 50 Hz) F stays continuous at every switch
+/// (continuity does not depend on the x'' and F_IMP' estimates) for every F-continuous method.
+#[test]
+fn continuity_with_derivative_filter() {
+    for init in [
+        SwitchInit::Algebraic,
+        SwitchInit::Differential,
+        SwitchInit::Iterative,
+        SwitchInit::Exact,
+    ] {
+        let mut p = params_z(0.5, init);
+        p.deriv_cutoff = 50.0;
+        let mut n = 0;
+        run(p, 2000, |_, _, o| {
+            if o.switched[Z] {
+                n += 1;
+                assert!(o.f_jump[Z].abs() <= 1e-9 * o.f_imp[Z].abs().max(1.0));
+            }
+        });
+        assert!(n >= 19);
+    }
+}

@@ -130,10 +130,20 @@ fn impedance_params() -> Params {
 /// Pure impedance (n = 1) against the wall settles at the force of two springs in series,
 /// F = Kd K_env d / (Kd + K_env) (reference: the static solution of eq. 1 with the wall), with
 /// the null space stable (joint velocities decay, posture error bounded); F_ctrl equals eq. 4
-/// evaluated in the test with panda's Mx (eq. 5) and J'q'.
+/// evaluated in the test with panda's Mx (eq. 5, and the dynamically consistent option) and J'q'.
 #[test]
 fn impedance_settles_at_series_spring_force() {
-    let p = impedance_params();
+    for kind in [
+        panda::CartesianInertia::Pseudoinverse,
+        panda::CartesianInertia::DynamicallyConsistent,
+    ] {
+        impedance_settles(kind);
+    }
+}
+
+fn impedance_settles(kind: panda::CartesianInertia) {
+    let mut p = impedance_params();
+    p.cartesian_inertia = kind;
     let (md, kd) = (p.md, p.kd);
     let dd = Vector6::from_fn(|i, _| 2.0 * p.hd[i] * (kd[i] * md[i]).sqrt());
     let depth = 0.02;
@@ -141,7 +151,7 @@ fn impedance_settles_at_series_spring_force() {
     let r = run(p, 3000, depth, |arm, u, o| {
         // eq. 4 directly (full Mx, minus Mx J'q')
         let d = &arm.data;
-        let mx = panda::cartesian_inertia(d, panda::CartesianInertia::Pseudoinverse).unwrap();
+        let mx = panda::cartesian_inertia(d, kind).unwrap();
         let r = nalgebra::Rotation3::from_matrix_unchecked(d.tcp_rotation);
         let r0 = nalgebra::Rotation3::from_euler_angles(u.x0[3], u.x0[4], u.x0[5]);
         let rot = (r * r0.transpose()).scaled_axis();
@@ -171,7 +181,7 @@ fn impedance_settles_at_series_spring_force() {
     assert_eq!(checked, 3000);
     let want = 500.0 * K_ENV * depth / (500.0 + K_ENV);
     let f_end = *r.f_env.last().unwrap();
-    println!("settled contact force {f_end:.5} N, predicted {want:.5} N");
+    println!("{kind:?}: settled contact force {f_end:.5} N, predicted {want:.5} N");
     assert!((f_end - want).abs() < 0.005 * want, "{f_end} vs {want}");
     assert!(
         r.arm.dq.norm() < 1e-3,
@@ -187,7 +197,9 @@ fn impedance_settles_at_series_spring_force() {
     );
     // x_ref tracks: in steady state p = x - x_ref is small
     let o = r.outputs.last().unwrap();
-    assert!(o.p.norm() < 1e-3, "p = {}", o.p);
+    // (rotations: the paper's Md = 10 kg m^2, Kd = 50 N m/rad settle slowly, tau ~ 0.45 s)
+    assert!(o.p.fixed_rows::<3>(0).norm() < 1e-4, "p = {}", o.p);
+    assert!(o.p.fixed_rows::<3>(3).norm() < 5e-3, "p = {}", o.p);
 }
 
 /// Hybrid on z with full-Mx coupling (panda mode, exact initialisation, moving setpoint):
