@@ -6,7 +6,7 @@ use plant::{ArmState, Plant, PlantInputs, PlantParams, arm_substep, arm_terms};
 
 fn step(c: &mut Criterion) {
     let mut group = c.benchmark_group("plant");
-    for substeps in [1, 10] {
+    for substeps in [1i32, 10] {
         let params = PlantParams {
             substeps,
             add_gravity: true,

@@ -15,7 +15,8 @@ pub enum PlantMode {
     PointMass,
 }
 
-/// Every parameter of the `PandaEnvironment` FMU (fields named after the FMI variables).
+/// Every parameter of the `PandaEnvironment` FMU (fields named after the FMI variables;
+/// integers are `i32`, the FMI Integer type).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlantParams {
     /// `robot.mode`.
@@ -39,24 +40,24 @@ pub struct PlantParams {
     /// `env.axis`: abscissa of the stiffness profile.
     pub env_axis: ProfileAxis,
     /// `env.points`: breakpoints in use.
-    pub env_points: usize,
+    pub env_points: i32,
     /// `env.s[1..16]` [s or m]: breakpoint abscissas.
     pub env_s: [f64; MAX_POINTS],
     /// `env.K[1..16]` [N/m]: breakpoint stiffnesses.
     pub env_k: [f64; MAX_POINTS],
     /// `sensor.noise` [N]: standard deviation of the sensor noise (0 = off).
     pub sensor_noise: f64,
-    /// `sensor.seed`: seed of the noise.
-    pub sensor_seed: u64,
+    /// `sensor.seed`: seed of the noise (its 32 bits, sign-extended, seed the generator).
+    pub sensor_seed: i32,
     /// `sensor.cutoff` [Hz]: sensor low-pass cut-off (0 = off).
     pub sensor_cutoff: f64,
     /// `solver.substeps`: integration sub-steps per communication step.
-    pub substeps: u32,
+    pub substeps: i32,
 }
 
 /// Default sub-steps per communication step: see ARCHITECTURE.md ("Plant integration") for the
 /// measured error that justifies it.
-pub const DEFAULT_SUBSTEPS: u32 = 10;
+pub const DEFAULT_SUBSTEPS: i32 = 10;
 
 impl Default for PlantParams {
     /// The paper task's cell: Panda with hand at the ready pose, friction on, torque
@@ -92,14 +93,11 @@ impl Default for PlantParams {
 impl PlantParams {
     /// The stiffness profile the parameters describe.
     pub fn profile(&self) -> Result<StiffnessProfile, PlantError> {
-        if self.env_points == 0 || self.env_points > MAX_POINTS {
-            return Err(invalid(
-                "env.points",
-                self.env_points as f64,
-                "must be 1 to 16",
-            ));
+        let n = usize::try_from(self.env_points).unwrap_or(0);
+        if n == 0 || n > MAX_POINTS {
+            let value = f64::from(self.env_points);
+            return Err(invalid("env.points", value, "must be 1 to 16"));
         }
-        let n = self.env_points;
         Ok(StiffnessProfile::new(&self.env_s[..n], &self.env_k[..n])?)
     }
 
@@ -123,7 +121,7 @@ impl PlantParams {
         if !(1..=10_000).contains(&self.substeps) {
             return Err(invalid(
                 "solver.substeps",
-                self.substeps as f64,
+                f64::from(self.substeps),
                 "must be 1 to 10000",
             ));
         }

@@ -53,14 +53,41 @@ pub struct PlantState {
 }
 
 /// The simulated cell. Build it with [`Plant::new`], then call [`Plant::step`] once per
-/// communication step; a step that fails leaves the plant as it was.
-#[derive(Debug, Clone)]
+/// communication step; a step that fails leaves the plant as it was. It serializes as its
+/// parameters and state; the robot model and the surface are rebuilt from the parameters.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(try_from = "Snapshot", into = "Snapshot")]
 pub struct Plant {
     params: PlantParams,
     model: Panda,
     data: Data,
     surface: Surface,
     state: PlantState,
+}
+
+/// What a [`Plant`] serializes to.
+#[derive(Serialize, Deserialize)]
+struct Snapshot {
+    params: PlantParams,
+    state: PlantState,
+}
+
+impl From<Plant> for Snapshot {
+    fn from(p: Plant) -> Self {
+        Snapshot {
+            params: p.params,
+            state: p.state,
+        }
+    }
+}
+
+impl TryFrom<Snapshot> for Plant {
+    type Error = PlantError;
+    fn try_from(s: Snapshot) -> Result<Self, PlantError> {
+        let mut plant = Plant::new(s.params, s.state.time)?;
+        plant.state = s.state;
+        Ok(plant)
+    }
 }
 
 impl Plant {
@@ -95,7 +122,7 @@ impl Plant {
         )?;
         let sensor = ForceSensor::new(
             params.sensor_noise,
-            params.sensor_seed,
+            params.sensor_seed as u64,
             params.sensor_cutoff,
         )?;
         let state = PlantState {

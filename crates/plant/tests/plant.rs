@@ -105,7 +105,7 @@ fn add_gravity_equals_gravity_in_the_command() {
 /// drift measures the integrator; symplectic Euler keeps it bounded and first-order in dt.
 #[test]
 fn energy_drift_of_the_free_arm_is_small_and_first_order() {
-    let drift = |substeps: u32| {
+    let drift = |substeps: i32| {
         let params = PlantParams {
             friction: false,
             substeps,
@@ -282,4 +282,51 @@ fn clear_failures() {
     )
     .unwrap_err();
     assert!(e.to_string().starts_with("env.s[2] = -1"), "{e}");
+}
+
+/// A serialized plant (the FMU state, in the same binary format as fmi2-slave) continues
+/// exactly as the original.
+#[test]
+fn serde_round_trip_continues_identically() {
+    let mut a = Plant::new(
+        PlantParams {
+            sensor_noise: 0.3,
+            sensor_cutoff: 100.0,
+            ..PlantParams::default()
+        },
+        0.0,
+    )
+    .unwrap();
+    let tau = Vector7::from_fn(|j, _| 0.1 * j as f64);
+    for _ in 0..50 {
+        a.step(
+            H,
+            &PlantInputs {
+                tau,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    }
+    let bytes = postcard::to_allocvec(&a).unwrap();
+    let mut b: Plant = postcard::from_bytes(&bytes).unwrap();
+    for _ in 0..50 {
+        a.step(
+            H,
+            &PlantInputs {
+                tau,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        b.step(
+            H,
+            &PlantInputs {
+                tau,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(a.outputs(), b.outputs());
+    }
 }
