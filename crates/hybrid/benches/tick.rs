@@ -4,6 +4,9 @@
 //!
 //! `CARGO_TARGET_DIR=/work/target-hybrid cargo bench -p hybrid --bench tick`
 
+// Tests build parameter sets by mutating the defaults, which reads better than one literal.
+#![allow(clippy::field_reassign_with_default)]
+
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};

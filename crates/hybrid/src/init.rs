@@ -213,8 +213,8 @@ mod tests {
     use crate::admittance::f_adm;
 
     fn sample() -> InitInputs {
-        let (md, kd, kp) = (10.0, 500.0, 10000.0);
-        let kv = 2.0 * (kd * md as f64).sqrt();
+        let (md, kd, kp): (f64, f64, f64) = (10.0, 500.0, 10000.0);
+        let kv = 2.0 * (kd * md).sqrt();
         InitInputs {
             e: -0.004,
             ev: 0.012,
@@ -225,7 +225,7 @@ mod tests {
             df_imp: -40.0,
             f_env: 6.0,
             md,
-            dd: 2.0 * (kd * md as f64).sqrt(),
+            dd: 2.0 * (kd * md).sqrt(),
             kd,
             kp,
             kv,

@@ -145,12 +145,12 @@ mod tests {
     #[test]
     fn zoh_matches_fine_integration() {
         for &(m, k, hd) in &[
-            (10.0, 500.0, 1.0),
+            (10.0f64, 500.0f64, 1.0f64),
             (10.0, 500.0, 0.3),
             (2.0, 50.0, 2.5),
             (10.0, 500.0, 1.0 + 1e-6),
         ] {
-            let d = 2.0 * hd * (k * m as f64).sqrt();
+            let d = 2.0 * hd * (k * m).sqrt();
             let mut z = Zoh2::default();
             z.update(m, d, k, 0.3);
             let (e, v) = z.step(0.01, -0.2, 7.0);

@@ -3,6 +3,9 @@
 //! with 50 sub-steps per 1 ms controller tick (F_ctrl held over the tick, one tick of delay as
 //! in the FMU: the command computed from the state at t acts on [t, t + dt]).
 
+// Tests build parameter sets by mutating the defaults, which reads better than one literal.
+#![allow(clippy::field_reassign_with_default)]
+
 use hybrid::{
     Controller, DeltaMode, Inputs, NMode, NStiffness, Outputs, Params, SwitchInit, Vector6,
 };
@@ -370,12 +373,11 @@ fn bump_free_tuning() {
             }
             let u = inputs(&pl, k as f64 * DT);
             let o = c.tick(&u, DT).unwrap().clone();
-            if let Some(l) = &last {
-                if k >= 995 && k <= 1005 {
-                    max_df = max_df.max((o.f_ctrl[Z] - l.f_ctrl[Z]).abs());
-                    max_dxd =
-                        max_dxd.max(((o.x_d[Z] - o.x_ref[Z]) - (l.x_d[Z] - l.x_ref[Z])).abs());
-                }
+            if let Some(l) = &last
+                && (995..=1005).contains(&k)
+            {
+                max_df = max_df.max((o.f_ctrl[Z] - l.f_ctrl[Z]).abs());
+                max_dxd = max_dxd.max(((o.x_d[Z] - o.x_ref[Z]) - (l.x_d[Z] - l.x_ref[Z])).abs());
             }
             pl.step(o.f_ctrl[Z], DT);
             last = Some(o);

@@ -1,6 +1,9 @@
 //! No heap allocation in a tick (panda and Cartesian mode, switching with every
 //! initialisation, the estimator on), checked with a counting global allocator.
 
+// Tests build parameter sets by mutating the defaults, which reads better than one literal.
+#![allow(clippy::field_reassign_with_default)]
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 

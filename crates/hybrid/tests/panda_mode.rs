@@ -3,6 +3,9 @@
 //! initial TCP (K_env = 5000 N/m, D_env = 20 N s/m, unilateral). The plant is integrated by
 //! semi-implicit (symplectic) Euler with 10 sub-steps per 1 ms tick, tau held over the tick.
 
+// Tests build parameter sets by mutating the defaults, which reads better than one literal.
+#![allow(clippy::field_reassign_with_default)]
+
 use hybrid::{Controller, DeltaMode, Inputs, NMode, Outputs, Params, SwitchInit, Vector6, Vector7};
 use panda::{Data, Panda};
 

@@ -1,6 +1,9 @@
 //! Bad parameters and inputs: typed errors naming the parameter or input, never a panic,
 //! never a NaN output, state untouched by a rejected tick.
 
+// Tests build parameter sets by mutating the defaults, which reads better than one literal.
+#![allow(clippy::field_reassign_with_default)]
+
 use hybrid::{
     Controller, Inputs, NMode, NStiffness, ParamError, Params, RobotMode, SwitchInit, TickError,
     Vector6,
@@ -17,7 +20,8 @@ fn name_of(e: ParamError) -> String {
 /// Each rule of `Params::validate` names the INTERFACE.md parameter and carries the value.
 #[test]
 fn bad_parameters_are_named() {
-    let cases: Vec<(&str, Box<dyn Fn(&mut Params)>)> = vec![
+    type Edit = Box<dyn Fn(&mut Params)>;
+    let cases: Vec<(&str, Edit)> = vec![
         ("Kd[3]", Box::new(|p| p.kd[2] = -1.0)),
         ("Md[1]", Box::new(|p| p.md[0] = 0.0)),
         ("hd[6]", Box::new(|p| p.hd[5] = f64::NAN)),
