@@ -5,7 +5,7 @@
 //! x - x_ref) are their difference in this chart centred at R0; x_d and x_ref orientations are
 //! exp(e) R0.
 
-use nalgebra::{Rotation3, Vector3, Vector6};
+use nalgebra::{Rotation3, UnitQuaternion, Vector3, Vector6};
 
 /// R = Rz(yaw) Ry(pitch) Rx(roll).
 pub fn rotation_from_rpy(roll: f64, pitch: f64, yaw: f64) -> Rotation3<f64> {
@@ -18,9 +18,24 @@ pub fn rpy(r: &Rotation3<f64>) -> Vector3<f64> {
     Vector3::new(roll, pitch, yaw)
 }
 
-/// Rotation vector of R R0^T (base frame).
+/// Rotation vector of R R0^T (base frame), the log map. Computed from the unit quaternion
+/// (w, v) of R R0^T as `v 2 atan2(|v|, w) / |v|` (w >= 0), which is accurate for small angles;
+/// nalgebra's `scaled_axis` goes through `acos` of the trace and loses half the digits there
+/// (errors of ~1e-8 rad for a 1e-16 perturbation).
 pub fn rotation_error(r: &Rotation3<f64>, r0: &Rotation3<f64>) -> Vector3<f64> {
-    (r * r0.transpose()).scaled_axis()
+    let q = UnitQuaternion::from_rotation_matrix(&(r * r0.transpose()));
+    let (mut w, mut v) = (q.w, q.imag());
+    if w < 0.0 {
+        w = -w;
+        v = -v;
+    }
+    let n = v.norm();
+    if n < 1e-8 {
+        // 2 atan2(n, w)/n = (2/w)(1 - n^2/(3 w^2) + ...), n^4 below rounding
+        v * (2.0 / w) * (1.0 - n * n / (3.0 * w * w))
+    } else {
+        v * (2.0 * n.atan2(w) / n)
+    }
 }
 
 /// Pose error e = x - x0 (translation difference; rotation vector of R R0^T).
@@ -63,6 +78,23 @@ pub fn pose_plus_r0(x0: &Vector6<f64>, e: &Vector6<f64>, r0: &Rotation3<f64>) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Small angles keep their digits (reference: the angle-axis construction).
+    #[test]
+    fn log_map_small_angles() {
+        let r0 = rotation_from_rpy(3.1, 0.2, -0.4);
+        let u = Vector3::new(0.3, -0.5, 0.8).normalize();
+        for a in [1e-12, 1e-9, 1e-6, 1e-3, 0.5, 3.0] {
+            let r = Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(u), a) * r0;
+            let e = rotation_error(&r, &r0);
+            // absolute floor 1e-15: the rounding of R itself (the acos route gives ~1e-8)
+            assert!(
+                (e - a * u).norm() <= 1e-15 + 1e-14 * a,
+                "{a}: {}",
+                (e - a * u).norm()
+            );
+        }
+    }
 
     /// R = Rz Ry Rx by explicit matrix products (INTERFACE.md convention).
     #[test]

@@ -155,9 +155,19 @@ fn impedance_settles(kind: panda::CartesianInertia) {
         // eq. 4 directly (full Mx, minus Mx J'q')
         let d = &arm.data;
         let mx = panda::cartesian_inertia(d, kind).unwrap();
-        let r = nalgebra::Rotation3::from_matrix_unchecked(d.tcp_rotation);
-        let r0 = nalgebra::Rotation3::from_euler_angles(u.x0[3], u.x0[4], u.x0[5]);
-        let rot = (r * r0.transpose()).scaled_axis();
+        // orientation error by quaternions: log(q q0^-1), angle 2 atan2(|v|, w)
+        let q0 = nalgebra::UnitQuaternion::from_euler_angles(u.x0[3], u.x0[4], u.x0[5]);
+        let qe = d.tcp.rotation * q0.inverse();
+        let (w, v) = if qe.w < 0.0 {
+            (-qe.w, -qe.imag())
+        } else {
+            (qe.w, qe.imag())
+        };
+        let rot = if v.norm() > 0.0 {
+            v * (2.0 * v.norm().atan2(w) / v.norm())
+        } else {
+            v
+        };
         let t = d.tcp.translation.vector;
         let e = Vector6::new(
             t[0] - u.x0[0],
@@ -174,7 +184,7 @@ fn impedance_settles(kind: panda::CartesianInertia) {
         let f = mx * u.ddx0 - m_md * ke + (m_md - nalgebra::Matrix6::identity()) * u.f_ext
             - mx * d.jdot_qdot;
         assert!(
-            (o.f_ctrl - f).norm() <= 1e-9 * f.norm().max(1.0),
+            (o.f_ctrl - f).norm() <= 1e-12 * f.norm().max(1.0),
             "{} vs {}",
             o.f_ctrl,
             f
