@@ -1,7 +1,9 @@
 //! `cargo xtask`: the project's automation, in Rust instead of shell scripts.
 //!
 //! - `cargo xtask test`: the one test command (Rust tests, then the cross-tool tests in `tests/`).
+//! - `cargo xtask fmu`: builds and packs the FMUs into `target/fmu/`.
 
+mod fmu;
 mod python;
 mod test;
 
@@ -15,6 +17,8 @@ const USAGE: &str = "usage: cargo xtask <command>
 commands:
   test     run every test: `cargo test --workspace`, then the cross-tool Python tests in tests/
            (sets up a pinned virtual environment under target/ on first use)
+  fmu      build every FMU in release and write target/fmu/<modelIdentifier>.fmu; fails when a
+           checked-in modelDescription.xml differs from the code (`--bless` rewrites them)
 ";
 
 fn main() {
@@ -28,6 +32,7 @@ fn run() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("test") => test::run(&args[1..]),
+        Some("fmu") => fmu::run(&args[1..]),
         Some("-h" | "--help" | "help") | None => {
             print!("{USAGE}");
             Ok(())

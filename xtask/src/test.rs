@@ -4,24 +4,24 @@
 //!    has none);
 //! 2. `cargo test --workspace` (unit, property and integration tests; builds the examples the
 //!    cross-tool tests drive);
-//! 3. the cross-tool tests in `tests/` with pytest (Pinocchio, fmpy, ...).
+//! 3. `cargo xtask fmu`: the FMUs in release, packed into `target/fmu/` for the next step;
+//! 4. the cross-tool tests in `tests/` with pytest (Pinocchio, fmpy, ...).
 //!
 //! Nothing is skipped silently: a missing tool is an error that says what to install.
 
 use anyhow::Result;
 
-use crate::{cargo, python, root, run_checked, target_dir};
+use crate::{cargo, fmu, python, root, run_checked, target_dir};
 
 pub fn run(args: &[String]) -> Result<()> {
     let venv = python::ensure()?;
-    let libclang = venv.libclang_path();
 
     let mut cmd = cargo();
     cmd.args(["test", "--workspace"]);
-    if let Some(dir) = &libclang {
-        cmd.env("LIBCLANG_PATH", dir);
-    }
+    fmu::bindgen_env(&mut cmd, &venv);
     run_checked(&mut cmd)?;
+
+    fmu::build_all(&venv, false)?;
 
     let mut pytest = std::process::Command::new(venv.python());
     pytest

@@ -72,7 +72,7 @@ impl Model for FirstOrder {
             .unit(&units::ONE)
             .desc("a step with |u| > u_max is discarded");
         t.integer(14, "substeps", |m: &mut Self, _| &mut m.substeps)
-            .parameter()
+            .tunable()
             .range(1.0, 1000.0)
             .desc("sub-steps per communication step");
         t.boolean(15, "active", |m: &mut Self, _| &mut m.active).tunable().desc("false: the output holds");

@@ -29,6 +29,7 @@
 //! ```
 
 pub mod abi;
+mod codec;
 mod export;
 pub mod ffi;
 mod fmu_state;
@@ -43,6 +44,7 @@ pub mod state;
 mod variables;
 mod xml;
 
+pub use codec::EnumCodec;
 pub use html::documentation;
 pub use model::{DefaultExperiment, Experiment, Model, ModelError, StepError};
 pub use variables::{

@@ -64,6 +64,21 @@ impl State {
         }
     }
 
+    /// A five-letter abbreviation for tables.
+    pub fn abbrev(self) -> &'static str {
+        match self {
+            State::Instantiated => "Inst",
+            State::InitializationMode => "Init",
+            State::StepComplete => "Cmpl",
+            State::StepInProgress => "Prog",
+            State::StepFailed => "Fail",
+            State::StepCanceled => "Canc",
+            State::Terminated => "Term",
+            State::Error => "Err",
+            State::Fatal => "Fatal",
+        }
+    }
+
     pub fn from_u8(v: u8) -> Option<State> {
         State::ALL.get(v as usize).copied()
     }
@@ -104,6 +119,8 @@ const ANY: States = States::of(&[
     Terminated,
     Error,
 ]);
+/// Functions without an instance argument.
+const ALWAYS: States = States(ANY.0 | Fatal.bit());
 /// `fmi2FreeInstance`, `fmi2Reset`, the FMU-state functions.
 const ALIVE: States = States::of(&[
     Instantiated,
@@ -160,8 +177,8 @@ macro_rules! functions {
 }
 
 functions! {
-    GetTypesPlatform = "fmi2GetTypesPlatform", ANY, true;
-    GetVersion = "fmi2GetVersion", ANY, true;
+    GetTypesPlatform = "fmi2GetTypesPlatform", ALWAYS, true;
+    GetVersion = "fmi2GetVersion", ALWAYS, true;
     SetDebugLogging = "fmi2SetDebugLogging", ANY, true;
     Instantiate = "fmi2Instantiate", States::NONE, true;
     FreeInstance = "fmi2FreeInstance", ALIVE, true;
@@ -208,11 +225,12 @@ functions! {
     GetNominalsOfContinuousStates = "fmi2GetNominalsOfContinuousStates", States::NONE, false;
 }
 
-/// The table as text: one row per function, one column per state (`x` = allowed).
+/// The table as text: one row per function, one column per state (`x` = allowed, `.` =
+/// rejected with fmi2Error, `-` = not supported: always fmi2Error).
 pub fn table() -> String {
     let mut out = format!("{:<34}", "function \\ state");
     for s in State::ALL {
-        out.push_str(&format!(" {:>4}", &s.name()[..4]));
+        out.push_str(&format!(" {:>5}", s.abbrev()));
     }
     out.push('\n');
     for f in Function::ALL {
@@ -225,7 +243,7 @@ pub fn table() -> String {
             } else {
                 "."
             };
-            out.push_str(&format!(" {mark:>4}"));
+            out.push_str(&format!(" {mark:>5}"));
         }
         out.push('\n');
     }

@@ -378,7 +378,7 @@ impl<M: 'static> Table<M> {
         Self::default()
     }
 
-    fn push(&mut self, vr: u32, name: &str, n: Option<usize>, value: Value<M>) -> Vars<'_, M> {
+    pub(crate) fn push(&mut self, vr: u32, name: &str, n: Option<usize>, value: Value<M>) -> Vars<'_, M> {
         let start = self.vars.len();
         let count = n.unwrap_or(1);
         let continuous = matches!(value, Value::Real { .. });
