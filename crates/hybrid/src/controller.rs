@@ -33,9 +33,9 @@ use crate::zoh::{Zoh2, flush, lowpass_alpha};
 /// Inputs of one tick (INTERFACE.md HybridController inputs).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
-    /// `q[1..7]` [rad] (panda mode).
+    /// `q[1..7]` \[rad\] (panda mode).
     pub q: Vector7,
-    /// `dq[1..7]` [rad/s] (panda mode).
+    /// `dq[1..7]` \[rad/s\] (panda mode).
     pub dq: Vector7,
     /// `F_ext[1..6]`: wrench the environment exerts on the robot, at the TCP, base frame.
     pub f_ext: Vector6<f64>,
@@ -76,7 +76,7 @@ impl Default for Inputs {
 /// Outputs of the last tick (INTERFACE.md HybridController outputs, plus diagnostics).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
-    /// `tau[1..7]` [N m]: joint torque command (zero in cartesian mode).
+    /// `tau[1..7]` \[N m\]: joint torque command (zero in cartesian mode).
     pub tau: Vector7,
     /// `F_ctrl[1..6]`: the Cartesian control wrench F_CTRL.
     pub f_ctrl: Vector6<f64>,
@@ -84,7 +84,7 @@ pub struct Outputs {
     pub adm: [bool; 6],
     /// `n[1..6]`: duty cycle (impedance share) in force.
     pub n: Vector6<f64>,
-    /// `delta[1..6]` [s]: switching period in force.
+    /// `delta[1..6]` \[s\]: switching period in force.
     pub delta: Vector6<f64>,
     /// `x[1..6]`: measured pose used.
     pub x: Vector6<f64>,
@@ -114,7 +114,7 @@ pub struct Outputs {
     pub tau_rate_limited: u64,
     /// `tau_saturated`: joint-ticks saturated at tau.max so far.
     pub tau_saturated: u64,
-    /// Time of this tick [s] (0 at the first tick).
+    /// Time of this tick \[s\] (0 at the first tick).
     pub time: f64,
 }
 
@@ -377,7 +377,7 @@ impl Controller {
         self.state.started
     }
 
-    /// Time of the next tick [s].
+    /// Time of the next tick \[s\].
     pub fn time(&self) -> f64 {
         self.state.time
     }

@@ -11,7 +11,7 @@
 //! - no update out of contact: the estimate is held;
 //! - anti-windup: the covariance is scaled down whenever a diagonal element exceeds P0's
 //!   (forgetting with poor excitation would otherwise blow it up);
-//! - the output is clamped to [k_lo, k_hi].
+//! - the output is clamped to \[k_lo, k_hi\].
 
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};

@@ -40,7 +40,7 @@ pub struct InitInputs {
     pub kp: f64,
     /// Inner-loop damping Kv.
     pub kv: f64,
-    /// Tick length [s].
+    /// Tick length \[s\].
     pub dt: f64,
 }
 

@@ -38,7 +38,7 @@ pub enum SwitchInit {
 pub enum DeltaMode {
     /// delta_i = delta0_i.
     Fixed,
-    /// delta_i = delta0_i (m_i / m0_i)^a_i, clamped to [delta.min, delta.max] (eq. 17).
+    /// delta_i = delta0_i (m_i / m0_i)^a_i, clamped to \[delta.min, delta.max\] (eq. 17).
     Inertia,
 }
 
@@ -91,35 +91,35 @@ pub enum RobotMode {
 pub struct Params {
     /// `robot.mode`. Not tunable.
     pub robot_mode: RobotMode,
-    /// `Md[1..6]` target inertia [kg, kg m^2] (eq. 1).
+    /// `Md[1..6]` target inertia \[kg, kg m^2\] (eq. 1).
     pub md: Vector6<f64>,
-    /// `Kd[1..6]` target stiffness [N/m, N m/rad] (eq. 1).
+    /// `Kd[1..6]` target stiffness \[N/m, N m/rad\] (eq. 1).
     pub kd: Vector6<f64>,
     /// `hd[1..6]` target damping ratio; Dd = 2 hd sqrt(Kd Md) (eq. 23).
     pub hd: Vector6<f64>,
-    /// `Kp[1..6]` admittance inner-loop stiffness [N/m, N m/rad] (eq. 9).
+    /// `Kp[1..6]` admittance inner-loop stiffness \[N/m, N m/rad\] (eq. 9).
     pub kp: Vector6<f64>,
-    /// `Kv[1..6]` admittance inner-loop damping [N s/m, N m s/rad] (eq. 9, default eq. 24).
+    /// `Kv[1..6]` admittance inner-loop damping \[N s/m, N m s/rad\] (eq. 9, default eq. 24).
     pub kv: Vector6<f64>,
     /// `switch.init`.
     pub switch_init: SwitchInit,
-    /// `iter.tol` [N/s]: Algorithm 1 stops when |F_ADM' - F_IMP'| < tol.
+    /// `iter.tol` \[N/s\]: Algorithm 1 stops when |F_ADM' - F_IMP'| < tol.
     pub iter_tol: f64,
-    /// `iter.step` [m]: initial step on e_d of Algorithm 1.
+    /// `iter.step` \[m\]: initial step on e_d of Algorithm 1.
     pub iter_step: f64,
     /// `iter.max`: maximum number of iterations of Algorithm 1 (>= 1).
     pub iter_max: u32,
     /// `delta.mode`.
     pub delta_mode: DeltaMode,
-    /// `delta0[1..6]` [s]: switching period (fixed) or eq. 17 reference period.
+    /// `delta0[1..6]` \[s\]: switching period (fixed) or eq. 17 reference period.
     pub delta0: Vector6<f64>,
-    /// `m0[1..6]` [kg, kg m^2]: eq. 17 reference inertia.
+    /// `m0[1..6]` \[kg, kg m^2\]: eq. 17 reference inertia.
     pub m0: Vector6<f64>,
     /// `a[1..6]`: eq. 17 exponent.
     pub a: Vector6<f64>,
-    /// `delta.min` [s]: lower clamp of eq. 17.
+    /// `delta.min` \[s\]: lower clamp of eq. 17.
     pub delta_min: f64,
-    /// `delta.max` [s]: upper clamp of eq. 17.
+    /// `delta.max` \[s\]: upper clamp of eq. 17.
     pub delta_max: f64,
     /// `n.mode`.
     pub n_mode: NMode,
@@ -131,27 +131,27 @@ pub struct Params {
     pub switch_dofs: [bool; 6],
     /// `n.fixed[1..6]`: impedance share when `n_mode = Fixed`.
     pub n_fixed: Vector6<f64>,
-    /// `K_min[1..6]` [N/m]: eq. 22, n = 0 at and below.
+    /// `K_min[1..6]` \[N/m\]: eq. 22, n = 0 at and below.
     pub k_min: Vector6<f64>,
-    /// `K_max[1..6]` [N/m]: eq. 22, n = 1 at and above.
+    /// `K_max[1..6]` \[N/m\]: eq. 22, n = 1 at and above.
     pub k_max: Vector6<f64>,
-    /// `K_soft[1..6]` [N/m]: ott law, n = 0 at and below.
+    /// `K_soft[1..6]` \[N/m\]: ott law, n = 0 at and below.
     pub k_soft: Vector6<f64>,
-    /// `K_stiff[1..6]` [N/m]: ott law, n = 1 at and above.
+    /// `K_stiff[1..6]` \[N/m\]: ott law, n = 1 at and above.
     pub k_stiff: Vector6<f64>,
     /// `n.stiffness`.
     pub n_stiffness: NStiffness,
     /// `output.gravity`: tau includes g(q) (eq. 3).
     pub output_gravity: bool,
-    /// `tau.max[1..7]` [N m]: symmetric torque saturation.
+    /// `tau.max[1..7]` \[N m\]: symmetric torque saturation.
     pub tau_max: Vector7,
-    /// `tau.rate_max` [N m/s]: torque-rate limit against the previous command.
+    /// `tau.rate_max` \[N m/s\]: torque-rate limit against the previous command.
     pub tau_rate_max: f64,
-    /// `q_ns[1..7]` [rad]: null-space posture.
+    /// `q_ns[1..7]` \[rad\]: null-space posture.
     pub q_ns: Vector7,
-    /// `nullspace.K` [N m/rad].
+    /// `nullspace.K` \[N m/rad\].
     pub nullspace_k: f64,
-    /// `nullspace.D` [N m s/rad].
+    /// `nullspace.D` \[N m s/rad\].
     pub nullspace_d: f64,
     // ---- beyond INTERFACE.md ----
     /// `cartesian.inertia`: Mx by eq. 5 (pseudoinverse, default) or dynamically consistent.
@@ -160,25 +160,25 @@ pub struct Params {
     pub cartesian_inertia: CartesianInertia,
     /// `jdot.compensation`: subtract Mx J'q' in eq. 4 (panda mode).
     pub jdot_compensation: bool,
-    /// `deriv.cutoff` [Hz]: first-order low-pass on the backward differences x'' and F_IMP'
+    /// `deriv.cutoff` \[Hz\]: first-order low-pass on the backward differences x'' and F_IMP'
     /// (0 = off).
     pub deriv_cutoff: f64,
-    /// `gain.filter_tau` [s]: time constant with which tuned gains take effect (0 = at once).
+    /// `gain.filter_tau` \[s\]: time constant with which tuned gains take effect (0 = at once).
     pub gain_filter_tau: f64,
     /// `est.lambda`: RLS forgetting factor, 0 < lambda <= 1.
     pub est_lambda: f64,
-    /// `est.f_on[1..6]` [N, N m]: |F_env| above which a DoF is in contact.
+    /// `est.f_on[1..6]` \[N, N m\]: |F_env| above which a DoF is in contact.
     pub est_f_on: Vector6<f64>,
-    /// `est.f_off[1..6]` [N, N m]: |F_env| below which a DoF leaves contact (<= f_on).
+    /// `est.f_off[1..6]` \[N, N m\]: |F_env| below which a DoF leaves contact (<= f_on).
     pub est_f_off: Vector6<f64>,
-    /// `est.k_init[1..6]` [N/m]: estimate before the first contact.
+    /// `est.k_init[1..6]` \[N/m\]: estimate before the first contact.
     pub est_k_init: Vector6<f64>,
-    /// `est.k_lo` [N/m]: lower bound of the estimate.
+    /// `est.k_lo` \[N/m\]: lower bound of the estimate.
     pub est_k_lo: f64,
-    /// `est.k_hi` [N/m]: upper bound of the estimate.
+    /// `est.k_hi` \[N/m\]: upper bound of the estimate.
     pub est_k_hi: f64,
     /// `est.p0[1..3]`: initial (and maximal) RLS covariance diagonal for (K, K(x_s - x_c), D)
-    /// [(N/m)^2, N^2, (N s/m)^2].
+    /// \[(N/m)^2, N^2, (N s/m)^2\].
     pub est_p0: Vector3<f64>,
 }
 

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::params::{DeltaMode, NMode};
 
-/// Eq. 17: `delta = delta0 (m/m0)^a` clamped to [dmin, dmax] (inertia mode), or delta0.
+/// Eq. 17: `delta = delta0 (m/m0)^a` clamped to \[dmin, dmax\] (inertia mode), or delta0.
 pub fn delta_law(
     mode: DeltaMode,
     delta0: f64,
@@ -134,11 +134,11 @@ pub enum Event {
 pub struct Clock {
     /// Current phase.
     pub phase: Phase,
-    /// Nominal end of the current phase [s].
+    /// Nominal end of the current phase \[s\].
     pub phase_end: f64,
     /// Duty cycle in force.
     pub n: f64,
-    /// Switching period in force [s].
+    /// Switching period in force \[s\].
     pub delta: f64,
     started: bool,
 }
@@ -266,7 +266,7 @@ mod tests {
         assert!((n_linear(1605.0, 10.0, 3200.0) - 0.5).abs() < 1e-15);
     }
 
-    /// Eq. 17: delta0 at m = m0; (m/m0)^a scaling; clamped to [delta.min, delta.max].
+    /// Eq. 17: delta0 at m = m0; (m/m0)^a scaling; clamped to \[delta.min, delta.max\].
     #[test]
     fn eq17_values() {
         let d = |m: f64| delta_law(DeltaMode::Inertia, 0.1, m, 8.0, 0.68, 0.01, 0.3);

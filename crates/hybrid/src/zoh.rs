@@ -105,7 +105,7 @@ pub fn flush(x: f64) -> f64 {
     if x.abs() < 1e-200 { 0.0 } else { x }
 }
 
-/// Smoothing coefficient of a first-order low-pass with cutoff `fc` [Hz] sampled at `h`
+/// Smoothing coefficient of a first-order low-pass with cutoff `fc` \[Hz\] sampled at `h`
 /// (exact discretisation: alpha = 1 - exp(-2 pi fc h)); `fc = 0` means no filter (alpha = 1).
 pub fn lowpass_alpha(fc: f64, h: f64) -> f64 {
     if fc <= 0.0 {
