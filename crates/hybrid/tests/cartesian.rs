@@ -183,6 +183,9 @@ struct SwitchStats {
     /// e_d chosen at the first switch.
     first_e_d: f64,
     jumps_vs_kv_dx0: f64,
+    /// Mean |rate after - rate before| measured on the closed loop's F_ctrl (backward
+    /// differences over one tick on each side of the switch tick).
+    mean_measured_df: f64,
 }
 
 fn switch_stats(init: SwitchInit, tol: f64) -> SwitchStats {
@@ -196,8 +199,15 @@ fn switch_stats(init: SwitchInit, tol: f64) -> SwitchStats {
         mean_abs_df: 0.0,
         first_e_d: f64::NAN,
         jumps_vs_kv_dx0: 0.0,
+        mean_measured_df: 0.0,
     };
-    run(p, 3000, |_, u, o| {
+    let mut f = vec![];
+    let mut sw = vec![];
+    run(p, 3000, |k, u, o| {
+        f.push(o.f_ctrl[Z]);
+        if o.switched[Z] {
+            sw.push(k);
+        }
         if o.switched[Z] {
             // F_after = F_ADM at the switch tick with the initialised state,
             // F_before_continuation = F_IMP at the same tick and inputs.
@@ -221,6 +231,12 @@ fn switch_stats(init: SwitchInit, tol: f64) -> SwitchStats {
         }
     });
     s.mean_abs_df /= s.switches as f64;
+    let jumps: Vec<f64> = sw
+        .iter()
+        .filter(|&&k| k >= 1 && k + 1 < f.len())
+        .map(|&k| ((f[k + 1] - f[k]) - (f[k] - f[k - 1])).abs() / DT)
+        .collect();
+    s.mean_measured_df = jumps.iter().sum::<f64>() / jumps.len() as f64;
     s
 }
 
@@ -228,10 +244,11 @@ fn switch_stats(init: SwitchInit, tol: f64) -> SwitchStats {
 /// relative for algebraic, differential, iterative and exact (reference: F_IMP of eq. 4 at the
 /// same tick); Ott's method jumps by exactly Kv dx0 (eqs. 13-14 with dx0 = 0); the F' mismatch
 /// (F_ADM' with e_d'' from eq. 8 minus the F_IMP' estimate) is smaller for iterative and exact
-/// than for algebraic.
+/// than for algebraic, and so is the force-rate jump measured on the closed loop.
 #[test]
 fn continuity_at_switches() {
     let mut df = vec![];
+    let mut measured = vec![];
     for init in [
         SwitchInit::Algebraic,
         SwitchInit::Differential,
@@ -242,16 +259,22 @@ fn continuity_at_switches() {
         assert!(s.switches >= 25, "{init:?}: {} switches", s.switches);
         assert!(s.worst_f <= 1e-9, "{init:?}: F jump {} relative", s.worst_f);
         println!(
-            "{init:?}: {} switches, worst |dF|/|F| = {:.2e}, mean |dF'| = {:.3e} N/s",
-            s.switches, s.worst_f, s.mean_abs_df
+            "{init:?}: {} switches, worst |dF|/|F| = {:.2e}, mean |dF'| = {:.3e} N/s (model), {:.3e} N/s (measured)",
+            s.switches, s.worst_f, s.mean_abs_df, s.mean_measured_df
         );
         df.push(s.mean_abs_df);
+        measured.push(s.mean_measured_df);
     }
     assert!(df[2] < df[0] && df[3] < df[0], "F' mismatch {df:?}");
     assert!(df[3] < 1e-6);
+    // the closed loop agrees: the measured force-rate jump is smaller too
+    assert!(
+        measured[2] < measured[0] && measured[3] < measured[0],
+        "{measured:?}"
+    );
     let ott = switch_stats(SwitchInit::Ott, 1e-3);
     println!(
-        "Ott: {} switches, max |dF| = {:.3} N, |dF - Kv dx0| relative <= {:.2e}, mean |dF'| = {:.3e} N/s",
+        "Ott: {} switches, max |dF| = {:.3} N, |dF - Kv dx0| relative <= {:.2e}, mean |dF'| = {:.3e} N/s (model)",
         ott.switches, ott.worst_f, ott.jumps_vs_kv_dx0, ott.mean_abs_df
     );
     assert!(ott.switches >= 25);
