@@ -25,16 +25,18 @@ pub fn check(generated: &str, path: &Path, bless: bool) -> Result<(), String> {
             path.display()
         ));
     };
-    let (line, ours, theirs) = current
-        .lines()
-        .map(Some)
-        .chain(std::iter::repeat(None))
-        .zip(generated.lines().map(Some).chain(std::iter::repeat(None)))
-        .take(current.lines().count().max(generated.lines().count()))
-        .enumerate()
-        .find(|(_, (a, b))| a != b)
-        .map(|(i, (a, b))| (i + 1, a.unwrap_or("<end of file>"), b.unwrap_or("<end of file>")))
-        .unwrap_or((0, "", ""));
+    // The first differing line, the GUID line last (it changes with every other change).
+    let a: Vec<&str> = current.lines().collect();
+    let b: Vec<&str> = generated.lines().collect();
+    let diffs: Vec<usize> = (0..a.len().max(b.len())).filter(|&i| a.get(i) != b.get(i)).collect();
+    let line = diffs
+        .iter()
+        .copied()
+        .find(|&i| !a.get(i).is_some_and(|l| l.contains("guid=\"")))
+        .or(diffs.first().copied())
+        .unwrap_or(0);
+    let (ours, theirs) = (a.get(line).copied().unwrap_or("<end of file>"), b.get(line).copied().unwrap_or("<end of file>"));
+    let line = line + 1;
     Err(format!(
         "{} is out of date with the code (first difference at line {line}):\n  checked in: {ours}\n  generated:  {theirs}\n\
          Regenerate it with `cargo xtask fmu --bless` (or `{BLESS_VAR}=1 cargo test`) and review the diff.",

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FirstOrder"
-  guid="{b79e48a0-2b90-8f33-947e-3ca5b0db60a9}"
+  guid="{b663651f-97ed-80d2-9a2e-50b1fae6a1a2}"
   description="First-order lag T y&apos; + y = k u, integrated exactly (example of fmi2-slave)"
   generationTool="fmi2-slave 0.1.0"
   variableNamingConvention="structured"
@@ -92,7 +92,7 @@
       <Real unit="1" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="substeps" valueReference="14" description="sub-steps per communication step" causality="parameter" variability="fixed">
+    <ScalarVariable name="substeps" valueReference="14" description="sub-steps per communication step" causality="parameter" variability="tunable">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
     <!-- 12 -->
