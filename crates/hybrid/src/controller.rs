@@ -659,31 +659,35 @@ impl Controller {
         if !out.tau.iter().all(|v| v.is_finite()) {
             return Err(TickError::NonFiniteResult("tau"));
         }
-        let all = out
-            .x_d
-            .iter()
-            .chain(out.x_ref.iter())
-            .chain(out.p.iter())
-            .chain(out.mx.iter())
-            .chain(out.k_hat.iter())
-            .chain(out.delta.iter())
-            .chain(out.f_jump.iter())
-            .chain(out.df_jump.iter())
-            .chain(out.x.iter())
-            .chain(out.f_imp.iter())
-            .chain(out.n.iter());
-        for v in all {
-            if !v.is_finite() {
-                return Err(TickError::NonFiniteResult("outputs"));
+        // Branch-free finiteness test: x - x is 0 for finite x and NaN otherwise.
+        let mut probe = 0.0;
+        for v in [
+            &out.x_d,
+            &out.x_ref,
+            &out.p,
+            &out.mx,
+            &out.k_hat,
+            &out.delta,
+            &out.f_jump,
+            &out.df_jump,
+            &out.x,
+            &out.f_imp,
+            &out.n,
+            &s.acc,
+            &s.df_imp,
+        ] {
+            for x in v.iter() {
+                probe += x - x;
             }
         }
-        if !s.dof.iter().all(|d| {
-            [d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]
+        for d in &s.dof {
+            probe += [d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]
                 .iter()
-                .all(|v| v.is_finite())
-        }) || !s.acc.iter().chain(s.df_imp.iter()).all(|v| v.is_finite())
-        {
-            return Err(TickError::NonFiniteResult("state"));
+                .map(|x| x - x)
+                .sum::<f64>();
+        }
+        if probe != 0.0 {
+            return Err(TickError::NonFiniteResult("outputs or state"));
         }
 
         s.time += dt;
