@@ -659,7 +659,7 @@ impl Controller {
         if !out.tau.iter().all(|v| v.is_finite()) {
             return Err(TickError::NonFiniteResult("tau"));
         }
-        // Branch-free finiteness test: x - x is 0 for finite x and NaN otherwise.
+        // Branch-free finiteness test: x * 0 is 0 for finite x and NaN otherwise.
         let mut probe = 0.0;
         for v in [
             &out.x_d,
@@ -677,13 +677,13 @@ impl Controller {
             &s.df_imp,
         ] {
             for x in v.iter() {
-                probe += x - x;
+                probe += x * 0.0;
             }
         }
         for d in &s.dof {
             probe += [d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]
                 .iter()
-                .map(|x| x - x)
+                .map(|x| x * 0.0)
                 .sum::<f64>();
         }
         if probe != 0.0 {
