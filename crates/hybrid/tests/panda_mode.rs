@@ -88,6 +88,17 @@ fn run(
     params: Params,
     ticks: usize,
     depth: f64,
+    check: impl FnMut(&Arm, &Inputs, &Outputs),
+) -> Run {
+    run_k(params, ticks, depth, K_ENV, check)
+}
+
+/// [`run`] with the K_env input (the n law's stiffness) given separately from the wall's.
+fn run_k(
+    params: Params,
+    ticks: usize,
+    depth: f64,
+    k_input: f64,
     mut check: impl FnMut(&Arm, &Inputs, &Outputs),
 ) -> Run {
     let mut arm = Arm::new();
@@ -109,7 +120,7 @@ fn run(
         u.x0[2] = z0;
         u.dx0[2] = dz0;
         u.ddx0[2] = ddz0;
-        u.k_env[2] = K_ENV;
+        u.k_env[2] = k_input;
         let o = c.tick(&u, DT).unwrap().clone();
         check(&arm, &u, &o);
         arm.step(&o.tau);
@@ -264,4 +275,46 @@ fn translational_admittance_settles() {
     assert!((f_end - want).abs() < 0.005 * want, "{f_end} vs {want}");
     assert!(r.arm.dq.norm() < 1e-3);
     assert_eq!(r.outputs.last().unwrap().tau_saturated, 0);
+}
+
+/// The paper's two controllers in panda mode on z (the other translations switch too, with
+/// K_env = 0 there: n = 0, admittance): the standard one (fixed delta, Ott's n law, Ott's
+/// initialisation) and the improved one (eq. 17 delta, eq. 22 n, Algorithm 1), with the n-law
+/// stiffness input at 1500 N/m (n ~ 0.5). Both stay bounded without torque saturation and settle
+/// between the admittance and impedance contact forces (reference: the two static solutions).
+#[test]
+fn paper_controllers_are_stable() {
+    let cases = [
+        ("standard", DeltaMode::Fixed, NMode::Ott, SwitchInit::Ott),
+        (
+            "improved",
+            DeltaMode::Inertia,
+            NMode::Proposed,
+            SwitchInit::Iterative,
+        ),
+    ];
+    let depth = 0.02;
+    let f_imp = 500.0 * K_ENV * depth / (500.0 + K_ENV);
+    let k_eff = 500.0 * 10000.0 / 10500.0;
+    let f_adm = k_eff * K_ENV * depth / (k_eff + K_ENV);
+    for (name, dm, nm, init) in cases {
+        let mut p = Params::default();
+        p.delta_mode = dm;
+        p.n_mode = nm;
+        p.switch_init = init;
+        let mut switches = 0;
+        let r = run_k(p, 3000, depth, 1500.0, |_, _, o| {
+            switches += o.switched[2] as usize;
+            assert!(o.n[2] > 0.4 && o.n[2] < 0.6, "n_z = {}", o.n[2]);
+        });
+        let last = &r.f_env[2500..];
+        let mean = last.iter().sum::<f64>() / last.len() as f64;
+        println!(
+            "{name}: {switches} switches on z, mean contact force {mean:.4} N (admittance {f_adm:.4}, impedance {f_imp:.4})"
+        );
+        assert!(switches > 20);
+        assert!(mean > 0.98 * f_adm && mean < 1.02 * f_imp, "{name}: {mean}");
+        assert!(r.arm.dq.norm() < 0.05);
+        assert_eq!(r.outputs.last().unwrap().tau_saturated, 0);
+    }
 }
