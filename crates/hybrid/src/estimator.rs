@@ -177,6 +177,7 @@ mod tests {
             }
         }
         assert!(est.in_contact());
+        println!("worst relative error of K_hat after 3 s: {worst_after_3s:.2e}");
         assert!(worst_after_3s < 0.02, "relative error {worst_after_3s}");
         let held = est.k_hat();
         // leave contact: force below f_off; estimate held exactly for 2 s
