@@ -86,7 +86,9 @@ pub enum RobotMode {
 ///   there), so a running phase is never cut or stretched.
 /// - `tau_max`, `tau_rate_max`: at once; the torque-rate limiter keeps tau continuous.
 /// - `q_ns`, `output_gravity`, `jdot_compensation`: at once, through the torque-rate limiter.
-/// - `deriv_cutoff`, `est_*`: at once (filter/estimator states are kept).
+/// - `deriv_cutoff`, `est_*`: at once (filter/estimator states are kept); `est_k_init` only
+///   at the start (before the first tick or after `reset`).
+/// - `switch_dofs`: at the DoF's next evaluation instant (a running phase is finished).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Params {
     /// `robot.mode`. Not tunable.
