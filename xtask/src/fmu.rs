@@ -20,6 +20,8 @@ pub struct Fmu {
     pub example: Option<&'static str>,
     /// The checked-in modelDescription.xml, relative to the workspace root.
     pub golden: &'static str,
+    /// Cargo features that turn the crate's library into the FMU (its `export_fmu!`).
+    pub features: &'static [&'static str],
 }
 
 /// Every FMU `cargo xtask fmu` builds. Add a line per FMU crate.
@@ -28,9 +30,15 @@ pub const FMUS: &[Fmu] = &[
         package: "fmi2-slave",
         example: Some("first_order"),
         golden: "crates/fmi2-slave/tests/golden/FirstOrder.xml",
+        features: &[],
     },
-    // Fmu { package: "hybrid-controller", example: None, golden: "modelDescription/HybridController.xml" },
-    // Fmu { package: "panda-environment", example: None, golden: "modelDescription/PandaEnvironment.xml" },
+    // Fmu { package: "hybrid-controller", example: None, golden: "modelDescription/HybridController.xml", features: &["hybrid-controller/export"] },
+    Fmu {
+        package: "panda-environment",
+        example: None,
+        golden: "modelDescription/PandaEnvironment.xml",
+        features: &["panda-environment/export"],
+    },
 ];
 
 pub fn run(args: &[String]) -> Result<()> {
@@ -92,6 +100,9 @@ pub fn build_all(venv: &python::Venv, bless: bool) -> Result<Vec<PathBuf>> {
         cmd.args(["-p", fmu.package]);
         if let Some(ex) = fmu.example {
             cmd.args(["--example", ex]);
+        }
+        for feature in fmu.features {
+            cmd.args(["--features", feature]);
         }
     }
     bindgen_env(&mut cmd, venv);
