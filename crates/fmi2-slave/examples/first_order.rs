@@ -42,7 +42,8 @@ const T: u32 = 10;
 impl Model for FirstOrder {
     const MODEL_NAME: &'static str = "FirstOrder";
     const MODEL_IDENTIFIER: &'static str = "FirstOrder";
-    const DESCRIPTION: &'static str = "First-order lag T y' + y = k u, integrated exactly (example of fmi2-slave)";
+    const DESCRIPTION: &'static str =
+        "First-order lag T y' + y = k u, integrated exactly (example of fmi2-slave)";
     const DEFAULT_EXPERIMENT: fmi2_slave::DefaultExperiment = fmi2_slave::DefaultExperiment {
         start_time: Some(0.0),
         stop_time: Some(5.0),
@@ -52,20 +53,37 @@ impl Model for FirstOrder {
 
     fn variables() -> Table<Self> {
         let mut t = Table::new();
-        t.real(1, "u", |m: &mut Self, _| &mut m.u).input().unit(&units::ONE).desc("input");
-        t.real(2, "y", |m: &mut Self, _| &mut m.y).output().unit(&units::ONE).desc("output");
+        t.real(1, "u", |m: &mut Self, _| &mut m.u)
+            .input()
+            .unit(&units::ONE)
+            .desc("input");
+        t.real(2, "y", |m: &mut Self, _| &mut m.y)
+            .output()
+            .unit(&units::ONE)
+            .desc("output");
         t.reals(3, "e", 2, |m: &mut Self, i| &mut m.e[i])
             .output()
             .desc("e[1] = k u - y (error), e[2] = dy/dt");
-        t.integer(5, "steps", |m: &mut Self, _| &mut m.steps).output().desc("number of completed steps");
-        t.boolean(6, "settled", |m: &mut Self, _| &mut m.settled).output().desc("|k u - y| < 1e-3");
+        t.integer(5, "steps", |m: &mut Self, _| &mut m.steps)
+            .output()
+            .desc("number of completed steps");
+        t.boolean(6, "settled", |m: &mut Self, _| &mut m.settled)
+            .output()
+            .desc("|k u - y| < 1e-3");
         t.real(T, "T", |m: &mut Self, _| &mut m.t_const)
             .tunable()
             .unit(&units::S)
             .min(1e-6)
             .desc("time constant");
-        t.real(11, "k", |m: &mut Self, _| &mut m.k).tunable().range(-1e3, 1e3).unit(&units::ONE).desc("gain");
-        t.real(12, "y0", |m: &mut Self, _| &mut m.y0).parameter().unit(&units::ONE).desc("initial output");
+        t.real(11, "k", |m: &mut Self, _| &mut m.k)
+            .tunable()
+            .range(-1e3, 1e3)
+            .unit(&units::ONE)
+            .desc("gain");
+        t.real(12, "y0", |m: &mut Self, _| &mut m.y0)
+            .parameter()
+            .unit(&units::ONE)
+            .desc("initial output");
         t.real(13, "u_max", |m: &mut Self, _| &mut m.u_max)
             .tunable()
             .min(0.0)
@@ -75,9 +93,15 @@ impl Model for FirstOrder {
             .tunable()
             .range(1.0, 1000.0)
             .desc("sub-steps per communication step");
-        t.boolean(15, "active", |m: &mut Self, _| &mut m.active).tunable().desc("false: the output holds");
-        t.enumeration(16, "method", |m: &mut Self, _| &mut m.method).parameter().desc("integration method");
-        t.string(17, "label", |m: &mut Self, _| &mut m.label).tunable().desc("free text");
+        t.boolean(15, "active", |m: &mut Self, _| &mut m.active)
+            .tunable()
+            .desc("false: the output holds");
+        t.enumeration(16, "method", |m: &mut Self, _| &mut m.method)
+            .parameter()
+            .desc("integration method");
+        t.string(17, "label", |m: &mut Self, _| &mut m.label)
+            .tunable()
+            .desc("free text");
         t
     }
 
@@ -111,7 +135,11 @@ impl Model for FirstOrder {
             panic!("the label asked for a panic");
         }
         if self.u.abs() > self.u_max {
-            return Err(StepError::Discard(format!("|u| = {} exceeds u_max = {}", self.u.abs(), self.u_max)));
+            return Err(StepError::Discard(format!(
+                "|u| = {} exceeds u_max = {}",
+                self.u.abs(),
+                self.u_max
+            )));
         }
         if self.active {
             let n = self.substeps.max(1);

@@ -56,12 +56,26 @@ unsafe fn call<M: Model>(
             return ERROR;
         };
         if !f.supported() {
-            return fail(inst, format!("{}: not supported by this FMU (FMI 2.0 Co-Simulation only; see the capability flags in modelDescription.xml)", f.name()));
+            return fail(
+                inst,
+                format!(
+                    "{}: not supported by this FMU (FMI 2.0 Co-Simulation only; see the capability flags in modelDescription.xml)",
+                    f.name()
+                ),
+            );
         }
         if !f.allowed().contains(inst.state) {
-            return fail(inst, format!("{}: illegal call sequence: not allowed in state {}", f.name(), inst.state.name()));
+            return fail(
+                inst,
+                format!(
+                    "{}: illegal call sequence: not allowed in state {}",
+                    f.name(),
+                    inst.state.name()
+                ),
+            );
         }
-        inst.logger.debug(|| format!("{} in state {}", f.name(), inst.state.name()));
+        inst.logger
+            .debug(|| format!("{} in state {}", f.name(), inst.state.name()));
         match body(inst) {
             Ok(status) => status as fmi2Status,
             Err(msg) => fail(inst, msg),
@@ -70,7 +84,11 @@ unsafe fn call<M: Model>(
     match result {
         Ok(status) => status,
         Err(payload) => {
-            let msg = format!("{}: panic in the model: {}", f.name(), panic_message(payload.as_ref()));
+            let msg = format!(
+                "{}: panic in the model: {}",
+                f.name(),
+                panic_message(payload.as_ref())
+            );
             if let Some(inst) = unsafe { instance::<M>(c) } {
                 inst.state = State::Fatal;
                 let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.log(Status::Fatal, &msg)));
@@ -121,7 +139,13 @@ unsafe fn string<'a>(p: fmi2String) -> Option<&'a str> {
 }
 
 fn ctx(f: Function, r: Result<Status, String>) -> Result<Status, String> {
-    r.map_err(|e| if e.starts_with("fmi2") { e } else { format!("{}: {e}", f.name()) })
+    r.map_err(|e| {
+        if e.starts_with("fmi2") {
+            e
+        } else {
+            format!("{}: {e}", f.name())
+        }
+    })
 }
 
 pub fn get_types_platform() -> *const c_char {
@@ -135,9 +159,15 @@ pub fn get_version() -> *const c_char {
 /// `resourceLocation` as a local path: `file:///p`, `file://localhost/p` and `file:/p`,
 /// percent-decoded.
 pub fn resource_path(uri: &str) -> Option<PathBuf> {
-    let rest = uri.strip_prefix("file://localhost/").map(|r| format!("/{r}"))
+    let rest = uri
+        .strip_prefix("file://localhost/")
+        .map(|r| format!("/{r}"))
         .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
-        .or_else(|| uri.strip_prefix("file:/").filter(|r| !r.starts_with('/')).map(|r| format!("/{r}")))?;
+        .or_else(|| {
+            uri.strip_prefix("file:/")
+                .filter(|r| !r.starts_with('/'))
+                .map(|r| format!("/{r}"))
+        })?;
     let bytes = rest.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
@@ -172,7 +202,11 @@ pub unsafe fn instantiate<M: Model>(
         // SAFETY: checked for NULL; the struct is copied, the environment may free it.
         let callbacks = unsafe { *functions };
         let name = unsafe { string(instance_name) }.unwrap_or("");
-        let logger = Logger::new(callbacks, if name.is_empty() { "?" } else { name }, logging_on != 0);
+        let logger = Logger::new(
+            callbacks,
+            if name.is_empty() { "?" } else { name },
+            logging_on != 0,
+        );
         let fail = |msg: String| {
             logger.log(Status::Error, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
@@ -181,7 +215,9 @@ pub unsafe fn instantiate<M: Model>(
             return fail("instanceName must be a non-empty string".into());
         }
         if fmu_type != FMI2_CO_SIMULATION {
-            return fail(format!("fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"));
+            return fail(format!(
+                "fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"
+            ));
         }
         let table = M::variables();
         if let Err(e) = crate::xml::validate::<M>(&table) {
@@ -191,7 +227,9 @@ pub unsafe fn instantiate<M: Model>(
         match unsafe { string(guid) } {
             Some(g) if g == own_guid => {}
             Some(g) => {
-                return fail(format!("fmuGUID {g} does not match this FMU's GUID {own_guid}: the modelDescription.xml belongs to another build"));
+                return fail(format!(
+                    "fmuGUID {g} does not match this FMU's GUID {own_guid}: the modelDescription.xml belongs to another build"
+                ));
             }
             None => return fail("fmuGUID is NULL".into()),
         }
@@ -210,12 +248,15 @@ pub unsafe fn instantiate<M: Model>(
         };
         match Instance::<M>::new(logger, own_guid, table, resources) {
             Ok(inst) => {
-                inst.logger.debug(|| format!("fmi2Instantiate: {} instance `{name}`", M::MODEL_IDENTIFIER));
+                inst.logger.debug(|| {
+                    format!("fmi2Instantiate: {} instance `{name}`", M::MODEL_IDENTIFIER)
+                });
                 Box::into_raw(Box::new(inst)) as fmi2Component
             }
             Err(msg) => {
                 // The logger moved into the failed constructor; log through a fresh copy.
-                Logger::new(callbacks, name, true).log(Status::Error, &format!("fmi2Instantiate: {msg}"));
+                Logger::new(callbacks, name, true)
+                    .log(Status::Error, &format!("fmi2Instantiate: {msg}"));
                 std::ptr::null_mut()
             }
         }
@@ -228,7 +269,8 @@ pub unsafe fn instantiate<M: Model>(
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         if let Some(inst) = unsafe { instance::<M>(c) } {
-            inst.logger.debug(|| format!("fmi2FreeInstance in state {}", inst.state.name()));
+            inst.logger
+                .debug(|| format!("fmi2FreeInstance in state {}", inst.state.name()));
             inst.magic = 0;
             // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is live (magic).
             drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
@@ -275,11 +317,19 @@ pub unsafe fn setup_experiment<M: Model>(
 }
 
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { call::<M>(c, Function::EnterInitializationMode, |i| i.enter_initialization_mode()) }
+    unsafe {
+        call::<M>(c, Function::EnterInitializationMode, |i| {
+            i.enter_initialization_mode()
+        })
+    }
 }
 
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { call::<M>(c, Function::ExitInitializationMode, |i| i.exit_initialization_mode()) }
+    unsafe {
+        call::<M>(c, Function::ExitInitializationMode, |i| {
+            i.exit_initialization_mode()
+        })
+    }
 }
 
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
@@ -292,7 +342,12 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 
 macro_rules! getter {
     ($fn:ident, $method:ident, $f:expr, $t:ty) => {
-        pub unsafe fn $fn<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut $t) -> fmi2Status {
+        pub unsafe fn $fn<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
             unsafe {
                 call::<M>(c, $f, |inst| {
                     let vrs = slice(vr, n, "vr[]")?;
@@ -309,7 +364,12 @@ getter!(get_boolean, get_boolean, Function::GetBoolean, fmi2Boolean);
 
 macro_rules! setter {
     ($fn:ident, $method:ident, $f:expr, $t:ty) => {
-        pub unsafe fn $fn<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const $t) -> fmi2Status {
+        pub unsafe fn $fn<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *const $t,
+        ) -> fmi2Status {
             unsafe {
                 call::<M>(c, $f, |inst| {
                     let vrs = slice(vr, n, "vr[]")?;
@@ -324,7 +384,12 @@ setter!(set_real, set_real, Function::SetReal, f64);
 setter!(set_integer, set_integer, Function::SetInteger, fmi2Integer);
 setter!(set_boolean, set_boolean, Function::SetBoolean, fmi2Boolean);
 
-pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     unsafe {
         call::<M>(c, Function::GetString, |inst| {
             let vrs = slice(vr, n, "vr[]")?;
@@ -338,17 +403,28 @@ pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReferen
     }
 }
 
-pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     unsafe {
         call::<M>(c, Function::SetString, |inst| {
             let vrs = slice(vr, n, "vr[]")?;
-            let values: Vec<Option<&str>> = slice(value, n, "value[]")?.iter().map(|&p| string(p)).collect();
+            let values: Vec<Option<&str>> = slice(value, n, "value[]")?
+                .iter()
+                .map(|&p| string(p))
+                .collect();
             inst.set_string(vrs, &values)
         })
     }
 }
 
-unsafe fn snapshot<'a, M: Model>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, String> {
+unsafe fn snapshot<'a, M: Model>(
+    inst: &Instance<M>,
+    s: fmi2FMUstate,
+) -> Result<&'a mut Snapshot<M>, String> {
     let p = s as *mut Snapshot<M>;
     if p.is_null() || !p.is_aligned() {
         return Err("FMUstate is NULL".into());
@@ -356,7 +432,11 @@ unsafe fn snapshot<'a, M: Model>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<
     // SAFETY: a pointer returned by fmi2GetFMUstate/fmi2DeSerializeFMUstate; the magic and
     // the GUID tag reject freed states and states of other FMUs.
     let snap = unsafe { &mut *p };
-    if snap.is_valid_for(&inst.guid) { Ok(snap) } else { Err("FMUstate is not a live FMU state of this FMU".into()) }
+    if snap.is_valid_for(&inst.guid) {
+        Ok(snap)
+    } else {
+        Err("FMUstate is not a live FMU state of this FMU".into())
+    }
 }
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
@@ -405,26 +485,45 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
     }
 }
 
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     unsafe {
         call::<M>(c, Function::SerializedFMUstateSize, |inst| {
             if size.is_null() {
                 return Err("fmi2SerializedFMUstateSize: argument size is NULL".into());
             }
-            let snap = snapshot::<M>(inst, state).map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
-            *size = snap.bytes(&inst.guid).map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?.len();
+            let snap = snapshot::<M>(inst, state)
+                .map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
+            *size = snap
+                .bytes(&inst.guid)
+                .map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?
+                .len();
             Ok(Status::Ok)
         })
     }
 }
 
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     unsafe {
         call::<M>(c, Function::SerializeFMUstate, |inst| {
-            let snap = snapshot::<M>(inst, state).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
-            let bytes = snap.bytes(&inst.guid).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
+            let snap =
+                snapshot::<M>(inst, state).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
+            let bytes = snap
+                .bytes(&inst.guid)
+                .map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
             if size != bytes.len() {
-                return Err(format!("fmi2SerializeFMUstate: size = {size}, but the state has {} bytes (fmi2SerializedFMUstateSize)", bytes.len()));
+                return Err(format!(
+                    "fmi2SerializeFMUstate: size = {size}, but the state has {} bytes (fmi2SerializedFMUstateSize)",
+                    bytes.len()
+                ));
             }
             let out = slice_mut(out as *mut u8, size, "serializedState[]")?;
             out.copy_from_slice(bytes);
@@ -433,18 +532,25 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstat
     }
 }
 
-pub unsafe fn deserialize_fmu_state<M: Model>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
         call::<M>(c, Function::DeSerializeFMUstate, |inst| {
             if state.is_null() {
                 return Err("fmi2DeSerializeFMUstate: argument FMUstate is NULL".into());
             }
             let bytes = slice(bytes as *const u8, size, "serializedState[]")?;
-            let fresh = Snapshot::<M>::from_bytes(bytes, &inst.guid).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
+            let fresh = Snapshot::<M>::from_bytes(bytes, &inst.guid)
+                .map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
             if (*state).is_null() {
                 *state = Box::into_raw(Box::new(fresh)) as fmi2FMUstate;
             } else {
-                *snapshot::<M>(inst, *state).map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))? = fresh;
+                *snapshot::<M>(inst, *state)
+                    .map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))? = fresh;
             }
             Ok(Status::Ok)
         })
@@ -457,7 +563,12 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, f: Function) -> fmi2Status
     unsafe { call::<M>(c, f, |_| Ok(Status::Error)) }
 }
 
-pub unsafe fn do_step<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_fmu_state_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    t: f64,
+    h: f64,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
     unsafe { call::<M>(c, Function::DoStep, |inst| inst.do_step(t, h)) }
 }
 
@@ -477,9 +588,24 @@ fn kind_name(kind: fmi2StatusKind) -> String {
 }
 
 /// A status kind the typed function does not answer: `fmi2Discard` (section 4.2.3).
-fn no_such_status<M: Model>(inst: &Instance<M>, f: Function, kind: fmi2StatusKind) -> Result<Status, String> {
-    inst.logger.log(Status::Discard, &format!("{}: {} is not available from this function{}", f.name(), kind_name(kind),
-        if kind == FMI2_PENDING_STATUS { " (fmi2DoStep never returns fmi2Pending)" } else { "" }));
+fn no_such_status<M: Model>(
+    inst: &Instance<M>,
+    f: Function,
+    kind: fmi2StatusKind,
+) -> Result<Status, String> {
+    inst.logger.log(
+        Status::Discard,
+        &format!(
+            "{}: {} is not available from this function{}",
+            f.name(),
+            kind_name(kind),
+            if kind == FMI2_PENDING_STATUS {
+                " (fmi2DoStep never returns fmi2Pending)"
+            } else {
+                ""
+            }
+        ),
+    );
     Ok(Status::Discard)
 }
 
@@ -489,7 +615,11 @@ unsafe fn out<'a, T>(p: *mut T, f: Function) -> Result<&'a mut T, String> {
 }
 
 /// `fmi2GetStatus(fmi2DoStepStatus)`: the status of the last (synchronous) `fmi2DoStep`.
-pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe fn get_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     let f = Function::GetStatus;
     unsafe {
         call::<M>(c, f, |inst| match kind {
@@ -503,7 +633,11 @@ pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value
 }
 
 /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`: the end of the last completed step.
-pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut f64) -> fmi2Status {
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut f64,
+) -> fmi2Status {
     let f = Function::GetRealStatus;
     unsafe {
         call::<M>(c, f, |inst| match kind {
@@ -516,12 +650,24 @@ pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, 
     }
 }
 
-pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
-    unsafe { call::<M>(c, Function::GetIntegerStatus, |inst| no_such_status(inst, Function::GetIntegerStatus, kind)) }
+pub unsafe fn get_integer_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::GetIntegerStatus, |inst| {
+            no_such_status(inst, Function::GetIntegerStatus, kind)
+        })
+    }
 }
 
 /// `fmi2GetBooleanStatus(fmi2Terminated)`: whether the model asked to end the simulation.
-pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     let f = Function::GetBooleanStatus;
     unsafe {
         call::<M>(c, f, |inst| match kind {
@@ -534,8 +680,16 @@ pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKin
     }
 }
 
-pub unsafe fn get_string_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
-    unsafe { call::<M>(c, Function::GetStringStatus, |inst| no_such_status(inst, Function::GetStringStatus, kind)) }
+pub unsafe fn get_string_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::GetStringStatus, |inst| {
+            no_such_status(inst, Function::GetStringStatus, kind)
+        })
+    }
 }
 
 /// What [`describe`] returns.
@@ -556,7 +710,9 @@ pub unsafe fn describe<M: Model>(kind: u32, buf: *mut c_char, len: usize) -> usi
             DESCRIBE_MODEL_DESCRIPTION => crate::xml::model_description::<M>().unwrap_or_default(),
             DESCRIBE_DOCUMENTATION => crate::html::documentation::<M>(),
             DESCRIBE_MODEL_IDENTIFIER => M::MODEL_IDENTIFIER.to_string(),
-            DESCRIBE_ERROR => crate::xml::model_description::<M>().err().unwrap_or_default(),
+            DESCRIBE_ERROR => crate::xml::model_description::<M>()
+                .err()
+                .unwrap_or_default(),
             _ => return usize::MAX,
         };
         if !buf.is_null() {
@@ -567,4 +723,30 @@ pub unsafe fn describe<M: Model>(kind: u32, buf: *mut c_char, len: usize) -> usi
         text.len()
     })
     .unwrap_or(usize::MAX)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::resource_path;
+    use std::path::PathBuf;
+
+    #[test]
+    fn resource_locations() {
+        let p = |s: &str| resource_path(s);
+        assert_eq!(
+            p("file:///tmp/fmu/resources"),
+            Some(PathBuf::from("/tmp/fmu/resources"))
+        );
+        assert_eq!(
+            p("file:/tmp/fmu/resources"),
+            Some(PathBuf::from("/tmp/fmu/resources"))
+        );
+        assert_eq!(p("file://localhost/tmp/r"), Some(PathBuf::from("/tmp/r")));
+        assert_eq!(
+            p("file:///tmp/a%20b/r%2"),
+            Some(PathBuf::from("/tmp/a b/r%2"))
+        );
+        assert_eq!(p("http://example.invalid/r"), None);
+        assert_eq!(p("/tmp/r"), None);
+    }
 }

@@ -16,7 +16,7 @@ pub trait EnumCodec: 'static {
 
 /// Declares a codec type for a foreign enum:
 ///
-/// ```ignore
+/// ```text
 /// fmi2_slave::fmi_enum_codec! {
 ///     pub SwitchInitItems for hybrid::SwitchInit = "SwitchInit": "initialisation at the switch" {
 ///         Ott = "ott": "Ott et al.",

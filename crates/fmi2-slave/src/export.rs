@@ -5,7 +5,7 @@
 /// Exports the model type `$model` as an FMI 2.0 Co-Simulation FMU. Use once, in a
 /// `cdylib` crate whose library file is named after `Model::MODEL_IDENTIFIER`:
 ///
-/// ```ignore
+/// ```text
 /// fmi2_slave::export_fmu!(FirstOrder);
 /// ```
 #[macro_export]
@@ -14,10 +14,10 @@ macro_rules! export_fmu {
         #[allow(non_snake_case, clippy::missing_safety_doc, unused_unsafe)]
         mod __fmi2_exports {
             use super::*;
-            use $crate::__private::sys::*;
-            use $crate::__private::abi;
-            use $crate::__private::Function;
             use ::std::ffi::c_char;
+            use $crate::__private::Function;
+            use $crate::__private::abi;
+            use $crate::__private::sys::*;
             type M = $model;
 
             // Signature checks against `fmi2FunctionTypes.h` (fmi-sys bindings).
@@ -55,7 +55,8 @@ macro_rules! export_fmu {
             const _: fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
             const _: fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
             const _: fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
-            const _: fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
+            const _: fmi2GetNominalsOfContinuousStatesTYPE =
+                Some(fmi2GetNominalsOfContinuousStates);
             const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
             const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
             const _: fmi2DoStepTYPE = Some(fmi2DoStep);
@@ -71,7 +72,11 @@ macro_rules! export_fmu {
             );
 
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2slave_describe(kind: u32, buf: *mut c_char, len: usize) -> usize {
+            pub unsafe extern "C" fn fmi2slave_describe(
+                kind: u32,
+                buf: *mut c_char,
+                len: usize,
+            ) -> usize {
                 unsafe { abi::describe::<M>(kind, buf, len) }
             }
             #[unsafe(no_mangle)]
@@ -83,23 +88,52 @@ macro_rules! export_fmu {
                 abi::get_version()
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                categories: *const fmi2String,
+            ) -> fmi2Status {
                 unsafe { abi::set_debug_logging::<M>(c, on, n, categories) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
-                name: fmi2String, ty: fmi2Type, guid: fmi2String, resources: fmi2String,
-                functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean,
+                name: fmi2String,
+                ty: fmi2Type,
+                guid: fmi2String,
+                resources: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                unsafe { abi::instantiate::<M>(name, ty, guid, resources, functions.cast(), visible, logging_on) }
+                unsafe {
+                    abi::instantiate::<M>(
+                        name,
+                        ty,
+                        guid,
+                        resources,
+                        functions.cast(),
+                        visible,
+                        logging_on,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
                 unsafe { abi::free_instance::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status {
-                unsafe { abi::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                stop_defined: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    abi::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
@@ -118,63 +152,134 @@ macro_rules! export_fmu {
                 unsafe { abi::reset::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 unsafe { abi::get_real::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
                 unsafe { abi::get_integer::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { abi::get_boolean::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
                 unsafe { abi::get_string::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
                 unsafe { abi::set_real::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
                 unsafe { abi::set_integer::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { abi::set_boolean::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
                 unsafe { abi::set_string::<M>(c, vr, n, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { abi::get_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { abi::set_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { abi::free_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
                 unsafe { abi::serialized_fmu_state_size::<M>(c, s, size) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                bytes: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
                 unsafe { abi::serialize_fmu_state::<M>(c, s, bytes, size) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                bytes: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _z: *const fmi2ValueReference, _nz: usize, _dv: *const fmi2Real, _dz: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _z: *const fmi2ValueReference,
+                _nz: usize,
+                _dv: *const fmi2Real,
+                _dz: *mut fmi2Real,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::GetDirectionalDerivative) }
             }
             #[unsafe(no_mangle)]
@@ -182,7 +287,10 @@ macro_rules! export_fmu {
                 unsafe { abi::unsupported::<M>(c, Function::EnterEventMode) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _info: *mut fmi2EventInfo) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                _info: *mut fmi2EventInfo,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::NewDiscreteStates) }
             }
             #[unsafe(no_mangle)]
@@ -190,7 +298,12 @@ macro_rules! export_fmu {
                 unsafe { abi::unsupported::<M>(c, Function::EnterContinuousTimeMode) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(c: fmi2Component, _no_set: fmi2Boolean, _enter: *mut fmi2Boolean, _term: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                _no_set: fmi2Boolean,
+                _enter: *mut fmi2Boolean,
+                _term: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::CompletedIntegratorStep) }
             }
             #[unsafe(no_mangle)]
@@ -198,35 +311,72 @@ macro_rules! export_fmu {
                 unsafe { abi::unsupported::<M>(c, Function::SetTime) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                _x: *const fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::SetContinuousStates) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _dx: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                _dx: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::GetDerivatives) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _z: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                _z: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::GetEventIndicators) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::GetContinuousStates) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::GetNominalsOfContinuousStates) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::SetRealInputDerivatives) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _order: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> fmi2Status {
                 unsafe { abi::unsupported::<M>(c, Function::GetRealOutputDerivatives) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_set: fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_set: fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { abi::do_step::<M>(c, t, h, no_set) }
             }
             #[unsafe(no_mangle)]
@@ -234,23 +384,43 @@ macro_rules! export_fmu {
                 unsafe { abi::cancel_step::<M>(c) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
                 unsafe { abi::get_status::<M>(c, s, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 unsafe { abi::get_real_status::<M>(c, s, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
                 unsafe { abi::get_integer_status::<M>(c, s, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { abi::get_boolean_status::<M>(c, s, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
                 unsafe { abi::get_string_status::<M>(c, s, v) }
             }
         }

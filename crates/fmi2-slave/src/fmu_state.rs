@@ -118,7 +118,9 @@ impl<M: Model> Snapshot<M> {
         let n = r.u32()? as usize;
         let their_guid = String::from_utf8_lossy(r.take(n)?).into_owned();
         if their_guid != guid {
-            return Err(format!("serialized FMU state belongs to the FMU with GUID {their_guid}, this FMU is {guid}"));
+            return Err(format!(
+                "serialized FMU state belongs to the FMU with GUID {their_guid}, this FMU is {guid}"
+            ));
         }
         let state = State::from_u8(r.u8()?).ok_or("bad state byte")?;
         let terminate_requested = r.u8()? != 0;
@@ -130,7 +132,10 @@ impl<M: Model> Snapshot<M> {
         let n = usize::try_from(r.u64()?).map_err(|_| "bad model length")?;
         let model_bytes = r.take(n)?;
         if r.pos != bytes.len() {
-            return Err(format!("{} unexpected bytes after the serialized FMU state", bytes.len() - r.pos));
+            return Err(format!(
+                "{} unexpected bytes after the serialized FMU state",
+                bytes.len() - r.pos
+            ));
         }
         let model: M = postcard::from_bytes(model_bytes)
             .map_err(|e| format!("cannot deserialize the model state: {e}"))?;
@@ -157,9 +162,18 @@ struct Reader<'a> {
 
 impl<'a> Reader<'a> {
     fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self.pos.checked_add(n).filter(|e| *e <= self.bytes.len()).ok_or_else(|| {
-            format!("serialized FMU state truncated: {} bytes, needed {} more at offset {}", self.bytes.len(), n, self.pos)
-        })?;
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|e| *e <= self.bytes.len())
+            .ok_or_else(|| {
+                format!(
+                    "serialized FMU state truncated: {} bytes, needed {} more at offset {}",
+                    self.bytes.len(),
+                    n,
+                    self.pos
+                )
+            })?;
         let s = &self.bytes[self.pos..end];
         self.pos = end;
         Ok(s)
@@ -168,13 +182,19 @@ impl<'a> Reader<'a> {
         Ok(self.take(1)?[0])
     }
     fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+        Ok(u32::from_le_bytes(
+            self.take(4)?.try_into().expect("4 bytes"),
+        ))
     }
     fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
     fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+        Ok(f64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
     }
     fn opt_f64(&mut self) -> Result<Option<f64>, String> {
         let some = self.u8()? != 0;

@@ -15,9 +15,11 @@ pub fn check(generated: &str, path: &Path, bless: bool) -> Result<(), String> {
     }
     if bless {
         if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
         }
-        return std::fs::write(path, generated).map_err(|e| format!("cannot write {}: {e}", path.display()));
+        return std::fs::write(path, generated)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()));
     }
     let Some(current) = current else {
         return Err(format!(
@@ -28,14 +30,19 @@ pub fn check(generated: &str, path: &Path, bless: bool) -> Result<(), String> {
     // The first differing line, the GUID line last (it changes with every other change).
     let a: Vec<&str> = current.lines().collect();
     let b: Vec<&str> = generated.lines().collect();
-    let diffs: Vec<usize> = (0..a.len().max(b.len())).filter(|&i| a.get(i) != b.get(i)).collect();
+    let diffs: Vec<usize> = (0..a.len().max(b.len()))
+        .filter(|&i| a.get(i) != b.get(i))
+        .collect();
     let line = diffs
         .iter()
         .copied()
         .find(|&i| !a.get(i).is_some_and(|l| l.contains("guid=\"")))
         .or(diffs.first().copied())
         .unwrap_or(0);
-    let (ours, theirs) = (a.get(line).copied().unwrap_or("<end of file>"), b.get(line).copied().unwrap_or("<end of file>"));
+    let (ours, theirs) = (
+        a.get(line).copied().unwrap_or("<end of file>"),
+        b.get(line).copied().unwrap_or("<end of file>"),
+    );
     let line = line + 1;
     Err(format!(
         "{} is out of date with the code (first difference at line {line}):\n  checked in: {ours}\n  generated:  {theirs}\n\
@@ -48,7 +55,8 @@ pub fn check(generated: &str, path: &Path, bless: bool) -> Result<(), String> {
 /// are relative to the current directory, which is the crate root in `cargo test`).
 /// Panics with the difference; honours `FMI2_BLESS=1`.
 pub fn assert_model_description<M: crate::Model>(path: impl AsRef<Path>) {
-    let xml = crate::model_description::<M>().unwrap_or_else(|e| panic!("invalid variable table of {}: {e}", M::MODEL_IDENTIFIER));
+    let xml = crate::model_description::<M>()
+        .unwrap_or_else(|e| panic!("invalid variable table of {}: {e}", M::MODEL_IDENTIFIER));
     let bless = std::env::var_os(BLESS_VAR).is_some_and(|v| v == "1");
     if let Err(e) = check(&xml, path.as_ref(), bless) {
         panic!("{e}");

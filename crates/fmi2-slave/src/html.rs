@@ -44,10 +44,24 @@ pub fn documentation<M: Model>() -> String {
                 min.map_or(String::new(), |m| m.to_string()),
                 max.map_or(String::new(), |m| m.to_string()),
             ),
-            Value::Enumeration { ty, .. } => (format!("Enumeration {}", ty.name), String::new(), String::new(), String::new()),
-            _ => (v.ty().name().to_string(), String::new(), String::new(), String::new()),
+            Value::Enumeration { ty, .. } => (
+                format!("Enumeration {}", ty.name),
+                String::new(),
+                String::new(),
+                String::new(),
+            ),
+            _ => (
+                v.ty().name().to_string(),
+                String::new(),
+                String::new(),
+                String::new(),
+            ),
         };
-        let start = if v.has_start() { start_of(v, &mut model) } else { String::new() };
+        let start = if v.has_start() {
+            start_of(v, &mut model)
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             h,
             "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
@@ -71,9 +85,20 @@ pub fn documentation<M: Model>() -> String {
     if !types.is_empty() {
         h.push_str("<h2>Enumerations</h2>\n");
         for t in types {
-            let _ = writeln!(h, "<h3>{}</h3>\n<p>{}</p>\n<table>\n<tr><th>value</th><th>item</th><th>description</th></tr>", esc(t.name), esc(t.description));
+            let _ = writeln!(
+                h,
+                "<h3>{}</h3>\n<p>{}</p>\n<table>\n<tr><th>value</th><th>item</th><th>description</th></tr>",
+                esc(t.name),
+                esc(t.description)
+            );
             for (i, (n, d)) in t.items.iter().enumerate() {
-                let _ = writeln!(h, "<tr><td>{}</td><td><code>{}</code></td><td>{}</td></tr>", i + 1, esc(n), esc(d));
+                let _ = writeln!(
+                    h,
+                    "<tr><td>{}</td><td><code>{}</code></td><td>{}</td></tr>",
+                    i + 1,
+                    esc(n),
+                    esc(d)
+                );
             }
             h.push_str("</table>\n");
         }

@@ -113,7 +113,8 @@ impl<M: Model> Instance<M> {
     }
 
     fn after_set(&mut self, i: usize) {
-        if self.state == State::StepComplete && self.table.vars[i].causality == Causality::Parameter {
+        if self.state == State::StepComplete && self.table.vars[i].causality == Causality::Parameter
+        {
             self.parameters_dirty = true;
         }
     }
@@ -175,13 +176,22 @@ impl<M: Model> Instance<M> {
             self.check_settable("fmi2SetReal", v)?;
             if let Value::Real { lens, min, max, .. } = &v.value {
                 if !x.is_finite() {
-                    return Err(format!("fmi2SetReal: `{}` = {x} rejected: not a finite number", v.name));
+                    return Err(format!(
+                        "fmi2SetReal: `{}` = {x} rejected: not a finite number",
+                        v.name
+                    ));
                 }
                 if let Some(min) = min.filter(|m| x < *m) {
-                    return Err(format!("fmi2SetReal: `{}` = {x} rejected: below its minimum {min}", v.name));
+                    return Err(format!(
+                        "fmi2SetReal: `{}` = {x} rejected: below its minimum {min}",
+                        v.name
+                    ));
                 }
                 if let Some(max) = max.filter(|m| x > *m) {
-                    return Err(format!("fmi2SetReal: `{}` = {x} rejected: above its maximum {max}", v.name));
+                    return Err(format!(
+                        "fmi2SetReal: `{}` = {x} rejected: above its maximum {max}",
+                        v.name
+                    ));
                 }
                 *lens(&mut self.model, v.index) = x;
             }
@@ -198,17 +208,27 @@ impl<M: Model> Instance<M> {
             match &v.value {
                 Value::Integer { lens, min, max } => {
                     if let Some(min) = min.filter(|m| x < *m) {
-                        return Err(format!("fmi2SetInteger: `{}` = {x} rejected: below its minimum {min}", v.name));
+                        return Err(format!(
+                            "fmi2SetInteger: `{}` = {x} rejected: below its minimum {min}",
+                            v.name
+                        ));
                     }
                     if let Some(max) = max.filter(|m| x > *m) {
-                        return Err(format!("fmi2SetInteger: `{}` = {x} rejected: above its maximum {max}", v.name));
+                        return Err(format!(
+                            "fmi2SetInteger: `{}` = {x} rejected: above its maximum {max}",
+                            v.name
+                        ));
                     }
                     *lens(&mut self.model, v.index) = x;
                 }
                 Value::Enumeration { ty, set, .. } => {
                     if ty.item(x).is_none() {
-                        let items: Vec<String> =
-                            ty.items.iter().enumerate().map(|(k, it)| format!("{}={}", k + 1, it.0)).collect();
+                        let items: Vec<String> = ty
+                            .items
+                            .iter()
+                            .enumerate()
+                            .map(|(k, it)| format!("{}={}", k + 1, it.0))
+                            .collect();
                         return Err(format!(
                             "fmi2SetInteger: `{}` = {x} rejected: not an item of enumeration {} ({})",
                             v.name,
@@ -244,13 +264,20 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub(crate) fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> Result<Status, String> {
+    pub(crate) fn set_string(
+        &mut self,
+        vrs: &[u32],
+        values: &[Option<&str>],
+    ) -> Result<Status, String> {
         for (vr, x) in vrs.iter().zip(values) {
             let i = self.var("fmi2SetString", *vr, &[Type::String])?;
             let v = &self.table.vars[i];
             self.check_settable("fmi2SetString", v)?;
             let Some(x) = x else {
-                return Err(format!("fmi2SetString: `{}`: the value is NULL or not UTF-8", v.name));
+                return Err(format!(
+                    "fmi2SetString: `{}`: the value is NULL or not UTF-8",
+                    v.name
+                ));
             };
             if let Value::String { lens } = &v.value {
                 *lens(&mut self.model, v.index) = x.to_string();
@@ -267,10 +294,16 @@ impl<M: Model> Instance<M> {
         stop_time: Option<f64>,
     ) -> Result<Status, String> {
         if !start_time.is_finite() {
-            return Err(format!("fmi2SetupExperiment: startTime = {start_time} is not finite"));
+            return Err(format!(
+                "fmi2SetupExperiment: startTime = {start_time} is not finite"
+            ));
         }
-        if let Some(stop) = stop_time.filter(|s| !(*s >= start_time)) {
-            return Err(format!("fmi2SetupExperiment: stopTime = {stop} is before startTime = {start_time}"));
+        if let Some(stop) =
+            stop_time.filter(|s| s.partial_cmp(&start_time).is_none_or(|o| o.is_lt()))
+        {
+            return Err(format!(
+                "fmi2SetupExperiment: stopTime = {stop} is before startTime = {start_time}"
+            ));
         }
         self.tolerance = tolerance;
         self.start_time = start_time;
@@ -285,8 +318,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn exit_initialization_mode(&mut self) -> Result<Status, String> {
-        let experiment =
-            Experiment { start_time: self.start_time, stop_time: self.stop_time, tolerance: self.tolerance };
+        let experiment = Experiment {
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            tolerance: self.tolerance,
+        };
         self.model
             .exit_initialization(&experiment)
             .map_err(|e| format!("fmi2ExitInitializationMode: {e}"))?;
@@ -322,23 +358,30 @@ impl<M: Model> Instance<M> {
     /// `fmi2DoStep` (section 4.2.2).
     pub(crate) fn do_step(&mut self, t: f64, h: f64) -> Result<Status, String> {
         if !(h > 0.0 && h.is_finite()) {
-            return Err(format!("fmi2DoStep: communicationStepSize = {h} must be > 0"));
+            return Err(format!(
+                "fmi2DoStep: communicationStepSize = {h} must be > 0"
+            ));
         }
         let tol = TIME_TOLERANCE * self.time.abs().max(h);
-        if !((t - self.time).abs() <= tol) {
+        if (t - self.time).abs() > tol || t.is_nan() {
             return Err(format!(
                 "fmi2DoStep: currentCommunicationPoint = {t} differs from the FMU's time {} (tolerance {tol:e}); \
                  going back in time needs fmi2SetFMUstate",
                 self.time
             ));
         }
-        if let Some(stop) = self.stop_time {
-            if t + h > stop + TIME_TOLERANCE * stop.abs().max(h) {
-                return Err(format!("fmi2DoStep: the step to {} goes beyond stopTime = {stop}", t + h));
-            }
+        if let Some(stop) = self.stop_time
+            && t + h > stop + TIME_TOLERANCE * stop.abs().max(h)
+        {
+            return Err(format!(
+                "fmi2DoStep: the step to {} goes beyond stopTime = {stop}",
+                t + h
+            ));
         }
         if self.parameters_dirty {
-            self.model.parameters_changed().map_err(|e| format!("fmi2DoStep: {e}"))?;
+            self.model
+                .parameters_changed()
+                .map_err(|e| format!("fmi2DoStep: {e}"))?;
             self.parameters_dirty = false;
         }
         match self.model.do_step(t, h) {
@@ -364,6 +407,7 @@ impl<M: Model> Instance<M> {
         self.last_step = Status::Discard;
         self.terminate_requested = terminate;
         self.state = State::StepFailed;
-        self.logger.log(Status::Discard, &format!("fmi2DoStep({t}, {h}): {msg}"));
+        self.logger
+            .log(Status::Discard, &format!("fmi2DoStep({t}, {h}): {msg}"));
     }
 }

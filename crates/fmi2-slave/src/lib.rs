@@ -6,26 +6,34 @@
 //! modelDescription.xml ([`model_description`]) and documentation/index.html
 //! ([`documentation`]). The state machine of the standard is the table in [`state`].
 //!
-//! ```ignore
-//! #[derive(Clone, serde::Serialize, serde::Deserialize)]
-//! struct Gain { u: f64, y: f64, k: f64 }
+//! ```
+//! use fmi2_slave::{Experiment, Model, ModelError, StepError, Table, units};
 //!
-//! impl fmi2_slave::Model for Gain {
+//! #[derive(Clone, serde::Serialize, serde::Deserialize)]
+//! pub struct Gain { u: f64, y: f64, k: f64 }
+//!
+//! impl Model for Gain {
 //!     const MODEL_NAME: &'static str = "Gain";
 //!     const MODEL_IDENTIFIER: &'static str = "Gain";
-//!     const DESCRIPTION: &'static str = "y = k u, delayed by one step";
+//!     const DESCRIPTION: &'static str = "y = k u of the previous step's input";
 //!     fn variables() -> Table<Self> {
 //!         let mut t = Table::new();
-//!         t.real(1, "u", |m: &mut Self, _| &mut m.u).input();
-//!         t.real(2, "y", |m: &mut Self, _| &mut m.y).output();
-//!         t.real(3, "k", |m: &mut Self, _| &mut m.k).tunable().range(-10.0, 10.0);
+//!         t.real(1, "u", |m: &mut Self, _| &mut m.u).input().unit(&units::N);
+//!         t.real(2, "y", |m: &mut Self, _| &mut m.y).output().unit(&units::N);
+//!         t.real(3, "k", |m: &mut Self, _| &mut m.k).tunable().range(-10.0, 10.0).desc("gain");
 //!         t
 //!     }
 //!     fn new() -> Self { Gain { u: 0.0, y: 0.0, k: 1.0 } }
 //!     fn exit_initialization(&mut self, _: &Experiment) -> Result<(), ModelError> { Ok(()) }
-//!     fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), StepError> { self.y = self.k * self.u; Ok(()) }
+//!     fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), StepError> {
+//!         self.y = self.k * self.u;
+//!         Ok(())
+//!     }
 //! }
-//! fmi2_slave::export_fmu!(Gain);
+//!
+//! // In the FMU's cdylib crate: fmi2_slave::export_fmu!(Gain);
+//! let xml = fmi2_slave::model_description::<Gain>().unwrap();
+//! assert!(xml.contains(r#"<Unknown index="2" dependencies=""/>"#));
 //! ```
 
 pub mod abi;
@@ -48,7 +56,8 @@ pub use codec::EnumCodec;
 pub use html::documentation;
 pub use model::{DefaultExperiment, Experiment, Model, ModelError, StepError};
 pub use variables::{
-    Causality, EnumType, FmiEnum, Initial, Table, Type, Unit, Value, Variability, Variable, Vars, units,
+    Causality, EnumType, FmiEnum, Initial, Table, Type, Unit, Value, Variability, Variable, Vars,
+    units,
 };
 pub use xml::{fnv1a_128, guid_of, model_description, validate};
 
@@ -56,7 +65,7 @@ pub use xml::{fnv1a_128, guid_of, model_description, validate};
 pub mod __private {
     pub use crate::abi;
     pub use crate::state::Function;
-    pub use serde;
     #[cfg(feature = "export")]
     pub use fmi_sys::fmi2 as sys;
+    pub use serde;
 }

@@ -15,8 +15,14 @@ use crate::ffi::{CallbackFunctions, Status};
 
 /// The declared `LogCategories` (name, description).
 pub const CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusWarning", "messages of calls that return fmi2Warning"),
-    ("logStatusDiscard", "messages of calls that return fmi2Discard"),
+    (
+        "logStatusWarning",
+        "messages of calls that return fmi2Warning",
+    ),
+    (
+        "logStatusDiscard",
+        "messages of calls that return fmi2Discard",
+    ),
     ("logStatusError", "messages of calls that return fmi2Error"),
     ("logStatusFatal", "messages of calls that return fmi2Fatal"),
     ("logCalls", "debug: every FMI call with its arguments"),
@@ -101,7 +107,9 @@ impl Logger {
     }
 
     fn emit(&self, status: Status, category: &str, message: &str) {
-        let Some(logger) = self.callbacks.logger else { return };
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
         let category = CString::new(category).expect("category names have no NUL");
         let message = escape(message);
         // SAFETY: the callback was given by the environment for this purpose; every string
@@ -139,5 +147,46 @@ impl Logger {
             self.enabled = enabled;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn logger() -> Logger {
+        let cb = CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        };
+        Logger::new(cb, "i", false)
+    }
+
+    #[test]
+    fn hash_is_escaped() {
+        assert_eq!(escape("a#r1# 100%").to_str().unwrap(), "a##r1## 100%");
+        assert_eq!(escape("nul\0").to_str().unwrap(), "nul\\0");
+    }
+
+    #[test]
+    fn categories() {
+        let mut l = logger();
+        assert!(!l.debug_enabled());
+        l.set_debug_logging(true, &["logCalls"]).unwrap();
+        assert_eq!(l.enabled, [false, false, false, false, true]);
+        l.set_debug_logging(true, &["logAll"]).unwrap();
+        assert_eq!(l.enabled, [true; 5]);
+        l.set_debug_logging(true, &["logStatusWarning"]).unwrap();
+        assert_eq!(l.enabled, [true, false, false, false, false]);
+        assert!(
+            l.set_debug_logging(true, &["nope"])
+                .unwrap_err()
+                .contains("unknown log category `nope`")
+        );
+        l.set_debug_logging(false, &[]).unwrap();
+        assert!(!l.debug);
     }
 }

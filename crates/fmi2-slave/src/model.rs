@@ -17,8 +17,12 @@ pub struct DefaultExperiment {
 }
 
 impl DefaultExperiment {
-    pub const NONE: DefaultExperiment =
-        DefaultExperiment { start_time: None, stop_time: None, tolerance: None, step_size: None };
+    pub const NONE: DefaultExperiment = DefaultExperiment {
+        start_time: None,
+        stop_time: None,
+        tolerance: None,
+        step_size: None,
+    };
 }
 
 /// What `fmi2SetupExperiment` told the FMU, handed to [`Model::exit_initialization`].

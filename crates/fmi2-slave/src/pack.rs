@@ -7,7 +7,10 @@ use std::ffi::c_char;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use crate::abi::{DESCRIBE_DOCUMENTATION, DESCRIBE_ERROR, DESCRIBE_MODEL_DESCRIPTION, DESCRIBE_MODEL_IDENTIFIER, DESCRIBE_SYMBOL};
+use crate::abi::{
+    DESCRIBE_DOCUMENTATION, DESCRIBE_ERROR, DESCRIBE_MODEL_DESCRIPTION, DESCRIBE_MODEL_IDENTIFIER,
+    DESCRIBE_SYMBOL,
+};
 
 /// What a built FMU library says about itself.
 #[derive(Clone, Debug)]
@@ -35,22 +38,33 @@ pub fn describe(library: &Path) -> Result<Described, String> {
         .map_err(|e| format!("cannot load {}: {e}", library.display()))?;
     type Describe = unsafe extern "C" fn(u32, *mut c_char, usize) -> usize;
     // SAFETY: the symbol is defined by export_fmu! with this signature.
-    let f: libloading::Symbol<Describe> = unsafe { lib.get(DESCRIBE_SYMBOL.as_bytes()) }.map_err(|e| {
-        format!("{} has no `{DESCRIBE_SYMBOL}`: not built with fmi2_slave::export_fmu! ({e})", library.display())
-    })?;
+    let f: libloading::Symbol<Describe> =
+        unsafe { lib.get(DESCRIBE_SYMBOL.as_bytes()) }.map_err(|e| {
+            format!(
+                "{} has no `{DESCRIBE_SYMBOL}`: not built with fmi2_slave::export_fmu! ({e})",
+                library.display()
+            )
+        })?;
     let read = |kind: u32| -> Result<String, String> {
         // SAFETY: sized call first, then a call with a buffer of that size.
         let n = unsafe { f(kind, std::ptr::null_mut(), 0) };
         if n == usize::MAX {
-            return Err(format!("{}: {DESCRIBE_SYMBOL}({kind}) failed", library.display()));
+            return Err(format!(
+                "{}: {DESCRIBE_SYMBOL}({kind}) failed",
+                library.display()
+            ));
         }
         let mut buf = vec![0u8; n];
         unsafe { f(kind, buf.as_mut_ptr() as *mut c_char, n) };
-        String::from_utf8(buf).map_err(|e| format!("{}: document {kind} is not UTF-8: {e}", library.display()))
+        String::from_utf8(buf)
+            .map_err(|e| format!("{}: document {kind} is not UTF-8: {e}", library.display()))
     };
     let error = read(DESCRIBE_ERROR)?;
     if !error.is_empty() {
-        return Err(format!("{}: invalid variable table: {error}", library.display()));
+        return Err(format!(
+            "{}: invalid variable table: {error}",
+            library.display()
+        ));
     }
     Ok(Described {
         model_identifier: read(DESCRIBE_MODEL_IDENTIFIER)?,
@@ -64,17 +78,25 @@ pub fn describe(library: &Path) -> Result<Described, String> {
 /// path and the description.
 pub fn write_fmu(library: &Path, out_dir: &Path) -> Result<(PathBuf, Described), String> {
     let d = describe(library)?;
-    let binary = std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
-    std::fs::create_dir_all(out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    let binary =
+        std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    std::fs::create_dir_all(out_dir)
+        .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", d.model_identifier));
     let tmp = out_dir.join(format!(".{}.fmu.tmp", d.model_identifier));
-    let file = std::fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
+    let file =
+        std::fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default())
         .unix_permissions(0o644);
-    let lib_name = format!("binaries/{}/{}{}", platform(), d.model_identifier, std::env::consts::DLL_SUFFIX);
+    let lib_name = format!(
+        "binaries/{}/{}{}",
+        platform(),
+        d.model_identifier,
+        std::env::consts::DLL_SUFFIX
+    );
     let entries: [(&str, &[u8]); 3] = [
         ("modelDescription.xml", d.model_description.as_bytes()),
         (&lib_name, &binary),
@@ -86,6 +108,7 @@ pub fn write_fmu(library: &Path, out_dir: &Path) -> Result<(PathBuf, Described),
         zip.write_all(bytes).map_err(|e| err(&e))?;
     }
     zip.finish().map_err(|e| err(&e))?;
-    std::fs::rename(&tmp, &path).map_err(|e| format!("cannot rename to {}: {e}", path.display()))?;
+    std::fs::rename(&tmp, &path)
+        .map_err(|e| format!("cannot rename to {}: {e}", path.display()))?;
     Ok((path, d))
 }

@@ -7,7 +7,7 @@
 //! dispatch, the `start` values (read from `Model::new()`), modelDescription.xml and
 //! documentation/index.html are all derived from this one table.
 //!
-//! ```ignore
+//! ```text
 //! let mut t = Table::new();
 //! t.real(1, "u", |m: &mut M, _| &mut m.u).input().unit(&units::ONE).desc("input");
 //! t.reals(10, "q", 7, |m: &mut M, i| &mut m.q[i]).output().unit(&units::RAD); // q[1]..q[7]
@@ -99,7 +99,12 @@ impl Unit {
 
     /// A unit named `name`; give its exponents with [`Unit::si`].
     pub const fn new(name: &'static str) -> Unit {
-        Unit { name, exponents: [0; 8], factor: 1.0, offset: 0.0 }
+        Unit {
+            name,
+            exponents: [0; 8],
+            factor: 1.0,
+            offset: 0.0,
+        }
     }
 
     /// `Unit::new("N").si([1, 1, -2, 0, 0, 0, 0, 0])`: exponents of kg, m, s, A, K, mol, cd, rad.
@@ -153,7 +158,11 @@ pub struct EnumType {
 
 impl EnumType {
     pub fn item(&self, value: i32) -> Option<&'static str> {
-        usize::try_from(value).ok().and_then(|v| v.checked_sub(1)).and_then(|i| self.items.get(i)).map(|it| it.0)
+        usize::try_from(value)
+            .ok()
+            .and_then(|v| v.checked_sub(1))
+            .and_then(|i| self.items.get(i))
+            .map(|it| it.0)
     }
 }
 
@@ -167,7 +176,7 @@ pub trait FmiEnum: Copy + 'static {
 
 /// Declares a Rust enum together with its FMI enumeration type.
 ///
-/// ```ignore
+/// ```text
 /// fmi2_slave::fmi_enum! {
 ///     /// Integration method.
 ///     pub enum Method = "Method": "integration method" {
@@ -208,32 +217,61 @@ macro_rules! fmi_enum {
 }
 
 type Lens<M, T> = Arc<dyn for<'a> Fn(&'a mut M, usize) -> &'a mut T + Send + Sync>;
+type EnumGet<M> = Arc<dyn Fn(&mut M, usize) -> i32 + Send + Sync>;
+type EnumSet<M> = Arc<dyn Fn(&mut M, usize, i32) + Send + Sync>;
 
 /// The typed part of a variable: its FMI type, type-specific attributes and its lens.
 pub enum Value<M> {
-    Real { lens: Lens<M, f64>, unit: Option<&'static Unit>, min: Option<f64>, max: Option<f64> },
-    Integer { lens: Lens<M, i32>, min: Option<i32>, max: Option<i32> },
-    Boolean { lens: Lens<M, bool> },
-    String { lens: Lens<M, String> },
+    Real {
+        lens: Lens<M, f64>,
+        unit: Option<&'static Unit>,
+        min: Option<f64>,
+        max: Option<f64>,
+    },
+    Integer {
+        lens: Lens<M, i32>,
+        min: Option<i32>,
+        max: Option<i32>,
+    },
+    Boolean {
+        lens: Lens<M, bool>,
+    },
+    String {
+        lens: Lens<M, String>,
+    },
     Enumeration {
         ty: &'static EnumType,
-        get: Arc<dyn Fn(&mut M, usize) -> i32 + Send + Sync>,
-        set: Arc<dyn Fn(&mut M, usize, i32) + Send + Sync>,
+        get: EnumGet<M>,
+        set: EnumSet<M>,
     },
 }
 
 impl<M> Clone for Value<M> {
     fn clone(&self) -> Self {
         match self {
-            Value::Real { lens, unit, min, max } => {
-                Value::Real { lens: lens.clone(), unit: *unit, min: *min, max: *max }
-            }
-            Value::Integer { lens, min, max } => Value::Integer { lens: lens.clone(), min: *min, max: *max },
+            Value::Real {
+                lens,
+                unit,
+                min,
+                max,
+            } => Value::Real {
+                lens: lens.clone(),
+                unit: *unit,
+                min: *min,
+                max: *max,
+            },
+            Value::Integer { lens, min, max } => Value::Integer {
+                lens: lens.clone(),
+                min: *min,
+                max: *max,
+            },
             Value::Boolean { lens } => Value::Boolean { lens: lens.clone() },
             Value::String { lens } => Value::String { lens: lens.clone() },
-            Value::Enumeration { ty, get, set } => {
-                Value::Enumeration { ty, get: get.clone(), set: set.clone() }
-            }
+            Value::Enumeration { ty, get, set } => Value::Enumeration {
+                ty,
+                get: get.clone(),
+                set: set.clone(),
+            },
         }
     }
 }
@@ -319,7 +357,10 @@ impl<M> Variable<M> {
     /// approx, forbidden for initial = calculated).
     pub fn has_start(&self) -> bool {
         self.causality == Causality::Input
-            || matches!(self.effective_initial(), Some(Initial::Exact | Initial::Approx))
+            || matches!(
+                self.effective_initial(),
+                Some(Initial::Exact | Initial::Approx)
+            )
     }
 
     /// Whether `fmi2Set*` may set this variable in `state` (section 4.2.4, footnotes of the
@@ -339,7 +380,9 @@ impl<M> Variable<M> {
             {
                 Ok(())
             }
-            State::InitializationMode => Err("only inputs and variables with initial = exact can be set in initialization mode"),
+            State::InitializationMode => Err(
+                "only inputs and variables with initial = exact can be set in initialization mode",
+            ),
             State::StepComplete
                 if input
                     || (self.causality == Causality::Parameter
@@ -350,7 +393,9 @@ impl<M> Variable<M> {
             State::StepComplete if self.causality == Causality::Parameter => {
                 Err("it is a fixed parameter, settable only before fmi2ExitInitializationMode")
             }
-            State::StepComplete => Err("only inputs and tunable parameters can be set after initialization"),
+            State::StepComplete => {
+                Err("only inputs and tunable parameters can be set after initialization")
+            }
             _ => Err("no variable can be set in this state"),
         }
     }
@@ -369,7 +414,9 @@ impl<M> Default for Table<M> {
 
 impl<M> Clone for Table<M> {
     fn clone(&self) -> Self {
-        Table { vars: self.vars.clone() }
+        Table {
+            vars: self.vars.clone(),
+        }
     }
 }
 
@@ -378,7 +425,13 @@ impl<M: 'static> Table<M> {
         Self::default()
     }
 
-    pub(crate) fn push(&mut self, vr: u32, name: &str, n: Option<usize>, value: Value<M>) -> Vars<'_, M> {
+    pub(crate) fn push(
+        &mut self,
+        vr: u32,
+        name: &str,
+        n: Option<usize>,
+        value: Value<M>,
+    ) -> Vars<'_, M> {
         let start = self.vars.len();
         let count = n.unwrap_or(1);
         let continuous = matches!(value, Value::Real { .. });
@@ -391,14 +444,21 @@ impl<M: 'static> Table<M> {
                 value_reference: vr + i as u32,
                 description: String::new(),
                 causality: Causality::Local,
-                variability: if continuous { Variability::Continuous } else { Variability::Discrete },
+                variability: if continuous {
+                    Variability::Continuous
+                } else {
+                    Variability::Discrete
+                },
                 initial: None,
                 index: i,
                 value: value.clone(),
             });
         }
         let end = self.vars.len();
-        Vars { table: self, range: start..end }
+        Vars {
+            table: self,
+            range: start..end,
+        }
     }
 
     /// A Real scalar; `lens` returns the model's field.
@@ -406,7 +466,17 @@ impl<M: 'static> Table<M> {
     where
         F: for<'a> Fn(&'a mut M, usize) -> &'a mut f64 + Send + Sync + 'static,
     {
-        self.push(vr, name, None, Value::Real { lens: Arc::new(lens), unit: None, min: None, max: None })
+        self.push(
+            vr,
+            name,
+            None,
+            Value::Real {
+                lens: Arc::new(lens),
+                unit: None,
+                min: None,
+                max: None,
+            },
+        )
     }
 
     /// Real vector `name[1]..name[n]` with value references `vr..vr+n`; `lens(m, i)` returns
@@ -415,42 +485,91 @@ impl<M: 'static> Table<M> {
     where
         F: for<'a> Fn(&'a mut M, usize) -> &'a mut f64 + Send + Sync + 'static,
     {
-        self.push(vr, name, Some(n), Value::Real { lens: Arc::new(lens), unit: None, min: None, max: None })
+        self.push(
+            vr,
+            name,
+            Some(n),
+            Value::Real {
+                lens: Arc::new(lens),
+                unit: None,
+                min: None,
+                max: None,
+            },
+        )
     }
 
     pub fn integer<F>(&mut self, vr: u32, name: &str, lens: F) -> Vars<'_, M>
     where
         F: for<'a> Fn(&'a mut M, usize) -> &'a mut i32 + Send + Sync + 'static,
     {
-        self.push(vr, name, None, Value::Integer { lens: Arc::new(lens), min: None, max: None })
+        self.push(
+            vr,
+            name,
+            None,
+            Value::Integer {
+                lens: Arc::new(lens),
+                min: None,
+                max: None,
+            },
+        )
     }
 
     pub fn integers<F>(&mut self, vr: u32, name: &str, n: usize, lens: F) -> Vars<'_, M>
     where
         F: for<'a> Fn(&'a mut M, usize) -> &'a mut i32 + Send + Sync + 'static,
     {
-        self.push(vr, name, Some(n), Value::Integer { lens: Arc::new(lens), min: None, max: None })
+        self.push(
+            vr,
+            name,
+            Some(n),
+            Value::Integer {
+                lens: Arc::new(lens),
+                min: None,
+                max: None,
+            },
+        )
     }
 
     pub fn boolean<F>(&mut self, vr: u32, name: &str, lens: F) -> Vars<'_, M>
     where
         F: for<'a> Fn(&'a mut M, usize) -> &'a mut bool + Send + Sync + 'static,
     {
-        self.push(vr, name, None, Value::Boolean { lens: Arc::new(lens) })
+        self.push(
+            vr,
+            name,
+            None,
+            Value::Boolean {
+                lens: Arc::new(lens),
+            },
+        )
     }
 
     pub fn booleans<F>(&mut self, vr: u32, name: &str, n: usize, lens: F) -> Vars<'_, M>
     where
         F: for<'a> Fn(&'a mut M, usize) -> &'a mut bool + Send + Sync + 'static,
     {
-        self.push(vr, name, Some(n), Value::Boolean { lens: Arc::new(lens) })
+        self.push(
+            vr,
+            name,
+            Some(n),
+            Value::Boolean {
+                lens: Arc::new(lens),
+            },
+        )
     }
 
     pub fn string<F>(&mut self, vr: u32, name: &str, lens: F) -> Vars<'_, M>
     where
         F: for<'a> Fn(&'a mut M, usize) -> &'a mut String + Send + Sync + 'static,
     {
-        self.push(vr, name, None, Value::String { lens: Arc::new(lens) })
+        self.push(
+            vr,
+            name,
+            None,
+            Value::String {
+                lens: Arc::new(lens),
+            },
+        )
     }
 
     fn enum_value<E: FmiEnum, F>(lens: F) -> Value<M>
@@ -478,7 +597,13 @@ impl<M: 'static> Table<M> {
         self.push(vr, name, None, Self::enum_value(lens))
     }
 
-    pub fn enumerations<E: FmiEnum, F>(&mut self, vr: u32, name: &str, n: usize, lens: F) -> Vars<'_, M>
+    pub fn enumerations<E: FmiEnum, F>(
+        &mut self,
+        vr: u32,
+        name: &str,
+        n: usize,
+        lens: F,
+    ) -> Vars<'_, M>
     where
         F: for<'a> Fn(&'a mut M, usize) -> &'a mut E + Send + Sync + 'static,
     {

@@ -6,20 +6,31 @@ use std::fmt::Write;
 
 use crate::logging::CATEGORIES;
 use crate::model::Model;
-use crate::variables::{Causality, EnumType, Initial, Table, Type, Unit, Value, Variability, Variable};
+use crate::variables::{
+    Causality, EnumType, Initial, Table, Type, Unit, Value, Variability, Variable,
+};
 
 /// 128-bit FNV-1a (Fowler/Noll/Vo), a small well-known non-cryptographic hash.
 pub fn fnv1a_128(bytes: &[u8]) -> u128 {
     const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
     const PRIME: u128 = 0x0000000001000000000000000000013b;
-    bytes.iter().fold(OFFSET, |h, b| (h ^ u128::from(*b)).wrapping_mul(PRIME))
+    bytes
+        .iter()
+        .fold(OFFSET, |h, b| (h ^ u128::from(*b)).wrapping_mul(PRIME))
 }
 
 /// The hash as a UUID (version 8, "custom", RFC 9562) in braces.
 fn uuid(hash: u128) -> String {
     let h = (hash & !(0xf << 76) & !(0x3 << 62)) | (0x8 << 76) | (0x2 << 62);
     let x = format!("{h:032x}");
-    format!("{{{}-{}-{}-{}-{}}}", &x[..8], &x[8..12], &x[12..16], &x[16..20], &x[20..])
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &x[..8],
+        &x[8..12],
+        &x[12..16],
+        &x[16..20],
+        &x[20..]
+    )
 }
 
 /// XML attribute escaping.
@@ -58,8 +69,12 @@ pub(crate) fn units_and_types<M>(table: &Table<M>) -> (Vec<&'static Unit>, Vec<&
     let mut types: Vec<&'static EnumType> = Vec::new();
     for v in &table.vars {
         match &v.value {
-            Value::Real { unit: Some(u), .. } if !units.iter().any(|x| x.name == u.name) => units.push(u),
-            Value::Enumeration { ty, .. } if !types.iter().any(|x| x.name == ty.name) => types.push(ty),
+            Value::Real { unit: Some(u), .. } if !units.iter().any(|x| x.name == u.name) => {
+                units.push(u)
+            }
+            Value::Enumeration { ty, .. } if !types.iter().any(|x| x.name == ty.name) => {
+                types.push(ty)
+            }
             _ => {}
         }
     }
@@ -71,7 +86,12 @@ pub(crate) fn start_of<M>(v: &Variable<M>, model: &mut M) -> String {
     match &v.value {
         Value::Real { lens, .. } => real(*lens(model, v.index)),
         Value::Integer { lens, .. } => lens(model, v.index).to_string(),
-        Value::Boolean { lens } => (if *lens(model, v.index) { "true" } else { "false" }).into(),
+        Value::Boolean { lens } => (if *lens(model, v.index) {
+            "true"
+        } else {
+            "false"
+        })
+        .into(),
         Value::String { lens } => lens(model, v.index).clone(),
         Value::Enumeration { get, .. } => get(model, v.index).to_string(),
     }
@@ -83,18 +103,26 @@ pub fn validate<M: Model>(table: &Table<M>) -> Result<(), String> {
     let mut vrs = BTreeMap::new();
     let mut model = M::new();
     for v in &table.vars {
-        let at = format!("variable `{}` (value reference {})", v.name, v.value_reference);
+        let at = format!(
+            "variable `{}` (value reference {})",
+            v.name, v.value_reference
+        );
         if v.name.is_empty() || v.name.chars().any(|c| c.is_control()) {
             return Err(format!("{at}: invalid name"));
         }
         if let Some(other) = names.insert(v.name.as_str(), v.value_reference) {
-            return Err(format!("{at}: name already used by value reference {other}"));
+            return Err(format!(
+                "{at}: name already used by value reference {other}"
+            ));
         }
         if let Some(other) = vrs.insert(v.value_reference, v.name.as_str()) {
             return Err(format!("{at}: value reference already used by `{other}`"));
         }
         if v.value_reference >= crate::instance::MAX_VALUE_REFERENCE {
-            return Err(format!("{at}: value references must be below {}", crate::instance::MAX_VALUE_REFERENCE));
+            return Err(format!(
+                "{at}: value references must be below {}",
+                crate::instance::MAX_VALUE_REFERENCE
+            ));
         }
         let ty = v.ty();
         if v.variability == Variability::Continuous && ty != Type::Real {
@@ -104,12 +132,19 @@ pub fn validate<M: Model>(table: &Table<M>) -> Result<(), String> {
         use Variability::*;
         let ok = match v.causality {
             Parameter | CalculatedParameter => matches!(v.variability, Fixed | Tunable),
-            Input | Output => matches!(v.variability, Discrete | Continuous) || (v.causality == Output && v.variability == Constant),
+            Input | Output => {
+                matches!(v.variability, Discrete | Continuous)
+                    || (v.causality == Output && v.variability == Constant)
+            }
             Local => true,
             Independent => v.variability == Continuous && ty == Type::Real,
         };
         if !ok {
-            return Err(format!("{at}: causality {} with variability {} is not allowed", v.causality.name(), v.variability.name()));
+            return Err(format!(
+                "{at}: causality {} with variability {} is not allowed",
+                v.causality.name(),
+                v.variability.name()
+            ));
         }
         if let Some(i) = v.initial {
             let ok = match v.causality {
@@ -119,7 +154,11 @@ pub fn validate<M: Model>(table: &Table<M>) -> Result<(), String> {
                 Output | Local => v.variability != Constant || i == Initial::Exact,
             };
             if !ok {
-                return Err(format!("{at}: initial = {} is not allowed for causality {}", i.name(), v.causality.name()));
+                return Err(format!(
+                    "{at}: initial = {} is not allowed for causality {}",
+                    i.name(),
+                    v.causality.name()
+                ));
             }
         }
         if v.has_start() {
@@ -130,48 +169,55 @@ pub fn validate<M: Model>(table: &Table<M>) -> Result<(), String> {
                         return Err(format!("{at}: start value {x} is not finite"));
                     }
                     if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                        return Err(format!("{at}: start value {x} is outside [{min:?}, {max:?}]"));
+                        return Err(format!(
+                            "{at}: start value {x} is outside [{min:?}, {max:?}]"
+                        ));
                     }
                 }
                 Value::Integer { lens, min, max } => {
                     let x = *lens(&mut model, v.index);
                     if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                        return Err(format!("{at}: start value {x} is outside [{min:?}, {max:?}]"));
+                        return Err(format!(
+                            "{at}: start value {x} is outside [{min:?}, {max:?}]"
+                        ));
                     }
                 }
                 Value::Enumeration { ty, get, .. } => {
                     let x = get(&mut model, v.index);
                     if ty.item(x).is_none() {
-                        return Err(format!("{at}: start value {x} is not an item of {}", ty.name));
+                        return Err(format!(
+                            "{at}: start value {x} is not an item of {}",
+                            ty.name
+                        ));
                     }
                 }
                 _ => {}
             }
         }
-        if let Value::Enumeration { ty, .. } = &v.value {
-            if ty.items.is_empty() {
-                return Err(format!("{at}: enumeration {} has no items", ty.name));
-            }
+        if let Value::Enumeration { ty, .. } = &v.value
+            && ty.items.is_empty()
+        {
+            return Err(format!("{at}: enumeration {} has no items", ty.name));
         }
     }
     let mut seen_units: BTreeMap<&str, &Unit> = BTreeMap::new();
-    for v in &table.vars {
-        if let Value::Real { unit: Some(u), .. } = &v.value {
-            if let Some(prev) = seen_units.insert(u.name, u) {
-                if prev != *u {
-                    return Err(format!("unit `{}` is declared twice with different definitions", u.name));
-                }
-            }
-        }
-    }
     let mut seen_types: BTreeMap<&str, &EnumType> = BTreeMap::new();
     for v in &table.vars {
-        if let Value::Enumeration { ty, .. } = &v.value {
-            if let Some(prev) = seen_types.insert(ty.name, ty) {
-                if prev != *ty {
-                    return Err(format!("enumeration type `{}` is declared twice with different items", ty.name));
-                }
-            }
+        let clash = match &v.value {
+            Value::Real { unit: Some(u), .. } => seen_units
+                .insert(u.name, u)
+                .is_some_and(|prev| prev != *u)
+                .then(|| format!("unit `{}`", u.name)),
+            Value::Enumeration { ty, .. } => seen_types
+                .insert(ty.name, ty)
+                .is_some_and(|prev| prev != *ty)
+                .then(|| format!("enumeration type `{}`", ty.name)),
+            _ => None,
+        };
+        if let Some(what) = clash {
+            return Err(format!(
+                "{what} is declared twice with different definitions"
+            ));
         }
     }
     Ok(())
@@ -235,9 +281,20 @@ fn write_xml<M: Model>(table: &Table<M>, guid: &str) -> String {
     if !types.is_empty() {
         x.push_str("  <TypeDefinitions>\n");
         for t in &types {
-            let _ = writeln!(x, "    <SimpleType name=\"{}\" description=\"{}\">\n      <Enumeration>", esc(t.name), esc(t.description));
+            let _ = writeln!(
+                x,
+                "    <SimpleType name=\"{}\" description=\"{}\">\n      <Enumeration>",
+                esc(t.name),
+                esc(t.description)
+            );
             for (i, (name, desc)) in t.items.iter().enumerate() {
-                let _ = writeln!(x, "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>", esc(name), i + 1, esc(desc));
+                let _ = writeln!(
+                    x,
+                    "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+                    esc(name),
+                    i + 1,
+                    esc(desc)
+                );
             }
             x.push_str("      </Enumeration>\n    </SimpleType>\n");
         }
@@ -245,7 +302,11 @@ fn write_xml<M: Model>(table: &Table<M>, guid: &str) -> String {
     }
     x.push_str("  <LogCategories>\n");
     for (name, desc) in CATEGORIES {
-        let _ = writeln!(x, "    <Category name=\"{name}\" description=\"{}\"/>", esc(desc));
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            esc(desc)
+        );
     }
     x.push_str("  </LogCategories>\n\n");
     let de = M::DEFAULT_EXPERIMENT;
@@ -275,7 +336,12 @@ fn write_xml<M: Model>(table: &Table<M>, guid: &str) -> String {
         if !v.description.is_empty() {
             let _ = write!(x, " description=\"{}\"", esc(&v.description));
         }
-        let _ = write!(x, " causality=\"{}\" variability=\"{}\"", v.causality.name(), v.variability.name());
+        let _ = write!(
+            x,
+            " causality=\"{}\" variability=\"{}\"",
+            v.causality.name(),
+            v.variability.name()
+        );
         if let Some(init) = v.initial {
             let _ = write!(x, " initial=\"{}\"", init.name());
         }
@@ -312,10 +378,16 @@ fn write_xml<M: Model>(table: &Table<M>, guid: &str) -> String {
         x.push_str("/>\n    </ScalarVariable>\n");
     }
     x.push_str("  </ModelVariables>\n\n  <ModelStructure>\n");
-    let outputs: Vec<usize> = (0..table.vars.len()).filter(|&i| table.vars[i].causality == Causality::Output).collect();
+    let outputs: Vec<usize> = (0..table.vars.len())
+        .filter(|&i| table.vars[i].causality == Causality::Output)
+        .collect();
     if !outputs.is_empty() {
         x.push_str("    <Outputs>\n");
-        let deps = if M::DIRECT_FEEDTHROUGH { "" } else { " dependencies=\"\"" };
+        let deps = if M::DIRECT_FEEDTHROUGH {
+            ""
+        } else {
+            " dependencies=\"\""
+        };
         for i in &outputs {
             let _ = writeln!(x, "      <Unknown index=\"{}\"{deps}/>", i + 1);
         }
@@ -326,8 +398,13 @@ fn write_xml<M: Model>(table: &Table<M>, guid: &str) -> String {
     let initial_unknowns: Vec<usize> = (0..table.vars.len())
         .filter(|&i| {
             let v = &table.vars[i];
-            matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
-                && matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated))
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            ) && matches!(
+                v.effective_initial(),
+                Some(Initial::Approx | Initial::Calculated)
+            )
         })
         .collect();
     if !initial_unknowns.is_empty() {
@@ -344,7 +421,9 @@ fn write_xml<M: Model>(table: &Table<M>, guid: &str) -> String {
 /// The GUID of the FMU: a hash of its model description without the GUID, so any change of
 /// the interface (or of the layer version) changes it.
 pub fn guid_of<M: Model>(table: &Table<M>) -> String {
-    uuid(fnv1a_128(write_xml::<M>(table, GUID_PLACEHOLDER).as_bytes()))
+    uuid(fnv1a_128(
+        write_xml::<M>(table, GUID_PLACEHOLDER).as_bytes(),
+    ))
 }
 
 /// modelDescription.xml of `M` (validates the table first).
@@ -352,4 +431,128 @@ pub fn model_description<M: Model>() -> Result<String, String> {
     let table = M::variables();
     validate::<M>(&table)?;
     Ok(write_xml::<M>(&table, &guid_of::<M>(&table)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Experiment, ModelError, StepError};
+
+    #[derive(Clone, serde::Serialize, serde::Deserialize)]
+    struct Tiny {
+        a: f64,
+        n: i32,
+    }
+
+    /// A model whose table is given by the test.
+    macro_rules! model_with {
+        ($name:ident, $table:expr) => {
+            #[derive(Clone, serde::Serialize, serde::Deserialize)]
+            struct $name(Tiny);
+            impl Model for $name {
+                const MODEL_NAME: &'static str = "T";
+                const MODEL_IDENTIFIER: &'static str = "T";
+                const DESCRIPTION: &'static str = "";
+                fn variables() -> Table<Self> {
+                    let f: fn() -> Table<Self> = $table;
+                    f()
+                }
+                fn new() -> Self {
+                    $name(Tiny { a: 1.0, n: 0 })
+                }
+                fn exit_initialization(&mut self, _: &Experiment) -> Result<(), ModelError> {
+                    Ok(())
+                }
+                fn do_step(&mut self, _: f64, _: f64) -> Result<(), StepError> {
+                    Ok(())
+                }
+            }
+        };
+    }
+
+    model_with!(DupVr, || {
+        let mut t = Table::new();
+        t.real(1, "a", |m: &mut DupVr, _| &mut m.0.a).input();
+        t.integer(1, "n", |m: &mut DupVr, _| &mut m.0.n).output();
+        t
+    });
+    model_with!(DupName, || {
+        let mut t = Table::new();
+        t.real(1, "a", |m: &mut DupName, _| &mut m.0.a).input();
+        t.real(2, "a", |m: &mut DupName, _| &mut m.0.a).output();
+        t
+    });
+    model_with!(ContinuousInt, || {
+        let mut t = Table::new();
+        t.integer(1, "n", |m: &mut ContinuousInt, _| &mut m.0.n)
+            .output()
+            .variability(Variability::Continuous);
+        t
+    });
+    model_with!(StartOutOfRange, || {
+        let mut t = Table::new();
+        t.real(1, "a", |m: &mut StartOutOfRange, _| &mut m.0.a)
+            .parameter()
+            .max(0.5);
+        t
+    });
+    model_with!(ParameterApprox, || {
+        let mut t = Table::new();
+        t.real(1, "a", |m: &mut ParameterApprox, _| &mut m.0.a)
+            .parameter()
+            .initial(Initial::Approx);
+        t
+    });
+
+    #[test]
+    fn invalid_tables_are_rejected_with_the_variable_named() {
+        let e = |r: Result<String, String>| r.unwrap_err();
+        assert!(e(model_description::<DupVr>()).contains("value reference already used by `a`"));
+        assert!(e(model_description::<DupName>()).contains("name already used"));
+        assert!(
+            e(model_description::<ContinuousInt>())
+                .contains("only Real variables can be continuous")
+        );
+        assert!(e(model_description::<StartOutOfRange>()).contains("start value 1 is outside"));
+        assert!(
+            e(model_description::<ParameterApprox>()).contains("initial = approx is not allowed")
+        );
+    }
+
+    #[test]
+    fn reals_round_trip_and_special_values() {
+        for x in [
+            0.1,
+            1.0,
+            -2.5e-300,
+            1e21,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            1.0 / 3.0,
+        ] {
+            assert_eq!(real(x).parse::<f64>().unwrap(), x);
+        }
+        assert_eq!(real(f64::INFINITY), "INF");
+        assert_eq!(real(f64::NEG_INFINITY), "-INF");
+        assert_eq!(real(f64::NAN), "NaN");
+    }
+
+    #[test]
+    fn escaping() {
+        assert_eq!(
+            esc("a<b & \"c\" 'd'>\n"),
+            "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;&#10;"
+        );
+    }
+
+    #[test]
+    fn guid_is_a_version_8_uuid() {
+        let g = uuid(fnv1a_128(b"x"));
+        assert_eq!(g.len(), 38);
+        assert_eq!(&g[15..16], "8");
+        assert!(matches!(&g[20..21], "8" | "9" | "a" | "b"));
+        assert_ne!(uuid(fnv1a_128(b"x")), uuid(fnv1a_128(b"y")));
+        // FNV-1a 128 of the empty input is its offset basis.
+        assert_eq!(fnv1a_128(b""), 0x6c62272e07bb014262b821756295c58d);
+    }
 }

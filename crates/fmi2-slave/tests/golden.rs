@@ -22,9 +22,17 @@ fn a_changed_interface_is_detected() {
     let dir = std::env::temp_dir().join(format!("fmi2-slave-golden-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let golden = dir.join("FirstOrder.xml");
-    std::fs::write(&golden, d.model_description.replace("time constant", "time-constant")).unwrap();
+    std::fs::write(
+        &golden,
+        d.model_description
+            .replace("time constant", "time-constant"),
+    )
+    .unwrap();
     let e = fmi2_slave::golden::check(&d.model_description, &golden, false).unwrap_err();
-    assert!(e.contains("out of date") && e.contains("time constant") && e.contains("--bless"), "{e}");
+    assert!(
+        e.contains("out of date") && e.contains("time constant") && e.contains("--bless"),
+        "{e}"
+    );
     fmi2_slave::golden::check(&d.model_description, &golden, true).unwrap();
     fmi2_slave::golden::check(&d.model_description, &golden, false).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
@@ -33,7 +41,14 @@ fn a_changed_interface_is_detected() {
 #[test]
 fn guid_follows_the_interface() {
     let d = fmi2_slave::pack::describe(&common::example_library()).unwrap();
-    let guid = d.model_description.split("guid=\"").nth(1).unwrap().split('"').next().unwrap();
+    let guid = d
+        .model_description
+        .split("guid=\"")
+        .nth(1)
+        .unwrap()
+        .split('"')
+        .next()
+        .unwrap();
     assert_eq!(guid.len(), 38);
     assert!(guid.starts_with('{') && guid.ends_with('}'));
     // Deterministic: the hash of the description with the GUID left out.

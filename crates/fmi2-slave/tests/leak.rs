@@ -35,7 +35,10 @@ fn in_use() -> usize {
 fn cycle(lib: &Lib, log: &Log, i: usize) {
     let c = lib.instantiate(log, false);
     assert!(!c.is_null());
-    assert_eq!(lib.set_real(c, &[vr::T, vr::K], &[0.5, 1.0 + i as f64 * 1e-4]), 0);
+    assert_eq!(
+        lib.set_real(c, &[vr::T, vr::K], &[0.5, 1.0 + i as f64 * 1e-4]),
+        0
+    );
     assert_eq!(lib.set_string(c, &[vr::LABEL], &["cycle"]), 0);
     assert_eq!(lib.setup(c, 0.0, None), 0);
     assert_eq!(lib.enter_init(c), 0);
@@ -67,7 +70,10 @@ fn cycle(lib: &Lib, log: &Log, i: usize) {
 
 #[test]
 fn no_leak_over_10000_cycles() {
-    let cycles: usize = std::env::var("FMI2_LEAK_CYCLES").ok().and_then(|v| v.parse().ok()).unwrap_or(10_000);
+    let cycles: usize = std::env::var("FMI2_LEAK_CYCLES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000);
     let lib = Lib::load();
     let log = Log::default();
     for i in 0..100 {
@@ -85,5 +91,8 @@ fn no_leak_over_10000_cycles() {
     let after = in_use();
     let growth = after as i64 - before as i64;
     println!("heap in use before {before} B, after {cycles} cycles {after} B: growth {growth} B");
-    assert!(growth < 16 * 1024, "heap grew by {growth} bytes over {cycles} cycles");
+    assert!(
+        growth < 16 * 1024,
+        "heap grew by {growth} bytes over {cycles} cycles"
+    );
 }

@@ -35,7 +35,12 @@ fn expected_allowed(f: Function) -> &'static str {
         // No instance argument: answer in every state (X = Fatal too).
         GetTypesPlatform | GetVersion => "INCFTEX",
         SetDebugLogging => "INCFTE",
-        Reset | GetFMUstate | SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate
+        Reset
+        | GetFMUstate
+        | SetFMUstate
+        | FreeFMUstate
+        | SerializedFMUstateSize
+        | SerializeFMUstate
         | DeSerializeFMUstate => "INCFTE",
         SetupExperiment | EnterInitializationMode => "I",
         ExitInitializationMode => "N",
@@ -115,7 +120,10 @@ fn invoke(lib: &Lib, f: Function, cell: &mut Cell) -> u32 {
         GetTypesPlatform | GetVersion => {
             let g: libloading::Symbol<unsafe extern "C" fn() -> *const std::ffi::c_char> =
                 unsafe { lib.lib.get(f.name().as_bytes()) }.unwrap();
-            let v = unsafe { std::ffi::CStr::from_ptr(g()) }.to_str().unwrap().to_string();
+            let v = unsafe { std::ffi::CStr::from_ptr(g()) }
+                .to_str()
+                .unwrap()
+                .to_string();
             assert_eq!(v, if f == GetVersion { "2.0" } else { "default" });
             OK
         }
@@ -172,8 +180,9 @@ fn invoke(lib: &Lib, f: Function, cell: &mut Cell) -> u32 {
         GetStringStatus => lib.status(f.name(), c, 1, s.as_mut_ptr() as *mut c_void),
         // Every other function takes the instance and arguments it never reads.
         _ => {
-            let g: libloading::Symbol<unsafe extern "C" fn(fmi2Component, usize, usize, usize, usize, usize) -> u32> =
-                unsafe { lib.lib.get(f.name().as_bytes()) }.unwrap();
+            let g: libloading::Symbol<
+                unsafe extern "C" fn(fmi2Component, usize, usize, usize, usize, usize) -> u32,
+            > = unsafe { lib.lib.get(f.name().as_bytes()) }.unwrap();
             unsafe { g(c, 0, 0, 0, 0, 0) }
         }
     }
@@ -213,16 +222,25 @@ fn every_function_in_every_state() {
             let got = invoke(&lib, f, &mut cell);
             let messages = log.take();
             let want = if allowed { success(f) } else { ERROR };
-            let logged = messages.iter().any(|m| m.status == ERROR && m.message.contains(f.name()));
+            let logged = messages
+                .iter()
+                .any(|m| m.status == ERROR && m.message.contains(f.name()));
             let cell_ok = got == want && (allowed || logged);
             if !cell_ok {
-                failures.push(format!("{} in {}: got status {got}, want {want}; log {messages:?}", f.name(), s.name()));
+                failures.push(format!(
+                    "{} in {}: got status {got}, want {want}; log {messages:?}",
+                    f.name(),
+                    s.name()
+                ));
             }
-            table.push_str(&format!(" {:>9}", match (allowed, cell_ok) {
-                (true, true) => "ok",
-                (false, true) => "Error+log",
-                (_, false) => "FAIL",
-            }));
+            table.push_str(&format!(
+                " {:>9}",
+                match (allowed, cell_ok) {
+                    (true, true) => "ok",
+                    (false, true) => "Error+log",
+                    (_, false) => "FAIL",
+                }
+            ));
             checked += 1;
             if !cell.snap.is_null() && s != State::Fatal && f != Function::FreeFMUstate {
                 lib.free_state(cell.c, &mut cell.snap);
@@ -249,7 +267,13 @@ fn crate_table_matches_standard() {
         }
         for s in STATES {
             let standard = expected_allowed(f).contains(letter(s));
-            assert_eq!(f.supported() && f.allowed().contains(s), standard && f.supported(), "{} in {}", f.name(), s.name());
+            assert_eq!(
+                f.supported() && f.allowed().contains(s),
+                standard && f.supported(),
+                "{} in {}",
+                f.name(),
+                s.name()
+            );
         }
     }
 }

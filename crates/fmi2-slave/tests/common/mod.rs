@@ -30,7 +30,10 @@ pub mod vr {
 /// `target/<profile>/examples/libfirst_order.so`, next to this test's `deps/` folder.
 pub fn example_library() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
-    let profile_dir = exe.parent().and_then(|d| d.parent()).expect("target/<profile>/deps/<test>");
+    let profile_dir = exe
+        .parent()
+        .and_then(|d| d.parent())
+        .expect("target/<profile>/deps/<test>");
     let lib = profile_dir.join("examples").join(format!(
         "{}first_order{}",
         std::env::consts::DLL_PREFIX,
@@ -47,7 +50,8 @@ pub fn example_library() -> PathBuf {
 /// Packs the example into a fresh folder and returns the .fmu path.
 pub fn example_fmu(tag: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("fmi2-slave-test-{}-{tag}", std::process::id()));
-    let (path, _) = fmi2_slave::pack::write_fmu(&example_library(), &dir).expect("packing the example");
+    let (path, _) =
+        fmi2_slave::pack::write_fmu(&example_library(), &dir).expect("packing the example");
     path
 }
 
@@ -81,10 +85,21 @@ unsafe extern "C" fn record(
 ) {
     let log = unsafe { &*(env as *const Log) };
     let format = unsafe { CStr::from_ptr(format) }.to_string_lossy();
-    assert_eq!(format, "%s", "messages must be passed as an argument of a \"%s\" format");
-    let message = unsafe { CStr::from_ptr(arg) }.to_string_lossy().into_owned();
-    let category = unsafe { CStr::from_ptr(category) }.to_string_lossy().into_owned();
-    log.0.lock().unwrap().push(Logged { status, category, message });
+    assert_eq!(
+        format, "%s",
+        "messages must be passed as an argument of a \"%s\" format"
+    );
+    let message = unsafe { CStr::from_ptr(arg) }
+        .to_string_lossy()
+        .into_owned();
+    let category = unsafe { CStr::from_ptr(category) }
+        .to_string_lossy()
+        .into_owned();
+    log.0.lock().unwrap().push(Logged {
+        status,
+        category,
+        message,
+    });
 }
 
 type F0 = unsafe extern "C" fn(fmi2Component) -> c_uint;
@@ -97,7 +112,8 @@ pub struct Lib {
 
 macro_rules! sym {
     ($self:ident, $name:literal, $t:ty) => {{
-        let f: libloading::Symbol<$t> = unsafe { $self.lib.get(concat!($name, "\0").as_bytes()) }.expect($name);
+        let f: libloading::Symbol<$t> =
+            unsafe { $self.lib.get(concat!($name, "\0").as_bytes()) }.expect($name);
         *f
     }};
 }
@@ -123,7 +139,14 @@ impl Lib {
 
     /// fmi2Instantiate as CS with this FMU's GUID, recording into `log`.
     pub fn instantiate(&self, log: &Log, logging_on: bool) -> fmi2Component {
-        self.instantiate_with(log, "inst", 1, &self.guid.clone(), Some("file:///tmp/resources"), logging_on)
+        self.instantiate_with(
+            log,
+            "inst",
+            1,
+            &self.guid.clone(),
+            Some("file:///tmp/resources"),
+            logging_on,
+        )
     }
 
     pub fn instantiate_with(
@@ -136,7 +159,19 @@ impl Lib {
         logging_on: bool,
     ) -> fmi2Component {
         let callbacks = CallbackFunctions {
-            logger: Some(unsafe { std::mem::transmute::<*const (), _>(record as *const ()) }),
+            logger: Some(unsafe {
+                std::mem::transmute::<
+                    *const (),
+                    unsafe extern "C" fn(
+                        *mut c_void,
+                        fmi2String,
+                        c_uint,
+                        fmi2String,
+                        fmi2String,
+                        ...
+                    ),
+                >(record as *const ())
+            }),
             allocate_memory: None,
             free_memory: None,
             step_finished: None,
@@ -145,7 +180,19 @@ impl Lib {
         let name = CString::new(name).unwrap();
         let guid = CString::new(guid).unwrap();
         let res = resources.map(|r| CString::new(r).unwrap());
-        let f = sym!(self, "fmi2Instantiate", unsafe extern "C" fn(fmi2String, c_uint, fmi2String, fmi2String, *const CallbackFunctions, c_int, c_int) -> fmi2Component);
+        let f = sym!(
+            self,
+            "fmi2Instantiate",
+            unsafe extern "C" fn(
+                fmi2String,
+                c_uint,
+                fmi2String,
+                fmi2String,
+                *const CallbackFunctions,
+                c_int,
+                c_int,
+            ) -> fmi2Component
+        );
         unsafe {
             f(
                 name.as_ptr(),
@@ -160,7 +207,11 @@ impl Lib {
     }
 
     pub fn free(&self, c: fmi2Component) {
-        let f = sym!(self, "fmi2FreeInstance", unsafe extern "C" fn(fmi2Component));
+        let f = sym!(
+            self,
+            "fmi2FreeInstance",
+            unsafe extern "C" fn(fmi2Component)
+        );
         unsafe { f(c) }
     }
 
@@ -170,8 +221,21 @@ impl Lib {
     }
 
     pub fn setup(&self, c: fmi2Component, start: f64, stop: Option<f64>) -> u32 {
-        let f = sym!(self, "fmi2SetupExperiment", unsafe extern "C" fn(fmi2Component, c_int, f64, f64, c_int, f64) -> c_uint);
-        unsafe { f(c, 0, 0.0, start, c_int::from(stop.is_some()), stop.unwrap_or(0.0)) }
+        let f = sym!(
+            self,
+            "fmi2SetupExperiment",
+            unsafe extern "C" fn(fmi2Component, c_int, f64, f64, c_int, f64) -> c_uint
+        );
+        unsafe {
+            f(
+                c,
+                0,
+                0.0,
+                start,
+                c_int::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
     }
 
     pub fn enter_init(&self, c: fmi2Component) -> u32 {
@@ -188,77 +252,142 @@ impl Lib {
     }
 
     pub fn do_step(&self, c: fmi2Component, t: f64, h: f64) -> u32 {
-        let f = sym!(self, "fmi2DoStep", unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2DoStep",
+            unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> c_uint
+        );
         unsafe { f(c, t, h, 1) }
     }
 
     pub fn get_real(&self, c: fmi2Component, vrs: &[u32], out: &mut [f64]) -> u32 {
-        let f = sym!(self, "fmi2GetReal", unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2GetReal",
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> c_uint
+        );
         unsafe { f(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
     }
     pub fn set_real(&self, c: fmi2Component, vrs: &[u32], v: &[f64]) -> u32 {
-        let f = sym!(self, "fmi2SetReal", unsafe extern "C" fn(fmi2Component, *const u32, usize, *const f64) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2SetReal",
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *const f64) -> c_uint
+        );
         unsafe { f(c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
     pub fn get_integer(&self, c: fmi2Component, vrs: &[u32], out: &mut [i32]) -> u32 {
-        let f = sym!(self, "fmi2GetInteger", unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut i32) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2GetInteger",
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut i32) -> c_uint
+        );
         unsafe { f(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
     }
     pub fn set_integer(&self, c: fmi2Component, vrs: &[u32], v: &[i32]) -> u32 {
-        let f = sym!(self, "fmi2SetInteger", unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2SetInteger",
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32) -> c_uint
+        );
         unsafe { f(c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
     pub fn get_boolean(&self, c: fmi2Component, vrs: &[u32], out: &mut [i32]) -> u32 {
-        let f = sym!(self, "fmi2GetBoolean", unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut i32) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2GetBoolean",
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut i32) -> c_uint
+        );
         unsafe { f(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
     }
     pub fn set_boolean(&self, c: fmi2Component, vrs: &[u32], v: &[i32]) -> u32 {
-        let f = sym!(self, "fmi2SetBoolean", unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2SetBoolean",
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32) -> c_uint
+        );
         unsafe { f(c, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
     pub fn get_string(&self, c: fmi2Component, vrs: &[u32], out: &mut [fmi2String]) -> u32 {
-        let f = sym!(self, "fmi2GetString", unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut fmi2String) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2GetString",
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut fmi2String) -> c_uint
+        );
         unsafe { f(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
     }
     pub fn set_string(&self, c: fmi2Component, vrs: &[u32], v: &[&str]) -> u32 {
         let owned: Vec<CString> = v.iter().map(|s| CString::new(*s).unwrap()).collect();
         let ptrs: Vec<fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
-        let f = sym!(self, "fmi2SetString", unsafe extern "C" fn(fmi2Component, *const u32, usize, *const fmi2String) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2SetString",
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *const fmi2String) -> c_uint
+        );
         unsafe { f(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) }
     }
     pub fn get_state(&self, c: fmi2Component, s: &mut fmi2FMUstate) -> u32 {
-        let f = sym!(self, "fmi2GetFMUstate", unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2GetFMUstate",
+            unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> c_uint
+        );
         unsafe { f(c, s) }
     }
     pub fn set_state(&self, c: fmi2Component, s: fmi2FMUstate) -> u32 {
-        let f = sym!(self, "fmi2SetFMUstate", unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2SetFMUstate",
+            unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> c_uint
+        );
         unsafe { f(c, s) }
     }
     pub fn free_state(&self, c: fmi2Component, s: &mut fmi2FMUstate) -> u32 {
-        let f = sym!(self, "fmi2FreeFMUstate", unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2FreeFMUstate",
+            unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> c_uint
+        );
         unsafe { f(c, s) }
     }
     pub fn state_size(&self, c: fmi2Component, s: fmi2FMUstate, size: &mut usize) -> u32 {
-        let f = sym!(self, "fmi2SerializedFMUstateSize", unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2SerializedFMUstateSize",
+            unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> c_uint
+        );
         unsafe { f(c, s, size) }
     }
     pub fn serialize(&self, c: fmi2Component, s: fmi2FMUstate, buf: &mut [u8]) -> u32 {
-        let f = sym!(self, "fmi2SerializeFMUstate", unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut c_char, usize) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2SerializeFMUstate",
+            unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut c_char, usize) -> c_uint
+        );
         unsafe { f(c, s, buf.as_mut_ptr() as *mut c_char, buf.len()) }
     }
     pub fn deserialize(&self, c: fmi2Component, buf: &[u8], s: &mut fmi2FMUstate) -> u32 {
-        let f = sym!(self, "fmi2DeSerializeFMUstate", unsafe extern "C" fn(fmi2Component, *const c_char, usize, *mut fmi2FMUstate) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2DeSerializeFMUstate",
+            unsafe extern "C" fn(fmi2Component, *const c_char, usize, *mut fmi2FMUstate) -> c_uint
+        );
         unsafe { f(c, buf.as_ptr() as *const c_char, buf.len(), s) }
     }
     pub fn set_debug_logging(&self, c: fmi2Component, on: bool, cats: &[&str]) -> u32 {
         let owned: Vec<CString> = cats.iter().map(|s| CString::new(*s).unwrap()).collect();
         let ptrs: Vec<fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
-        let f = sym!(self, "fmi2SetDebugLogging", unsafe extern "C" fn(fmi2Component, c_int, usize, *const fmi2String) -> c_uint);
+        let f = sym!(
+            self,
+            "fmi2SetDebugLogging",
+            unsafe extern "C" fn(fmi2Component, c_int, usize, *const fmi2String) -> c_uint
+        );
         unsafe { f(c, c_int::from(on), ptrs.len(), ptrs.as_ptr()) }
     }
     pub fn status(&self, name: &str, c: fmi2Component, kind: u32, out: *mut c_void) -> u32 {
-        let f: libloading::Symbol<unsafe extern "C" fn(fmi2Component, c_uint, *mut c_void) -> c_uint> =
-            unsafe { self.lib.get(name.as_bytes()) }.expect(name);
+        let f: libloading::Symbol<
+            unsafe extern "C" fn(fmi2Component, c_uint, *mut c_void) -> c_uint,
+        > = unsafe { self.lib.get(name.as_bytes()) }.expect(name);
         unsafe { f(c, kind, out) }
     }
 }
