@@ -1,0 +1,298 @@
+//! Batches: a scenario's `[sweep]` (Cartesian product of parameter lists, the first key
+//! varying slowest) run in parallel (rayon; every worker thread owns its FMU instances and
+//! re-uses them across runs with fmi2Reset), sharded for clusters (`--shard K/N` runs the
+//! indices i with i % N == K - 1, K from 1), and merged (`cosim merge`).
+//!
+//! Output: `runs/<index>-<name>/` per run (results, run.json, metrics.json), `summary.csv`
+//! (one row per run, sorted by index; only deterministic columns, so it is identical whatever
+//! `--jobs` or sharding) and `sweep.json` (the parameters, the run count and the shard).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use anyhow::{Context, Result, bail};
+use rayon::prelude::*;
+use serde_json::json;
+use toml::Value as Toml;
+
+use crate::fmu::Fmu;
+use crate::plan;
+use crate::run::{self, Mode};
+use crate::scenario::{Scenario, flatten};
+
+/// A shard `K/N` (1 <= K <= N).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    pub k: usize,
+    pub n: usize,
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Shard, String> {
+        let bad = || format!("`{s}`: expected K/N with 1 <= K <= N, e.g. 3/8");
+        let (k, n) = s.split_once('/').ok_or_else(bad)?;
+        let (k, n): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        if k == 0 || n == 0 || k > n {
+            return Err(bad());
+        }
+        Ok(Shard { k, n })
+    }
+}
+
+impl Shard {
+    pub fn contains(&self, index: usize) -> bool {
+        index % self.n == self.k - 1
+    }
+}
+
+/// One run of a sweep.
+#[derive(Clone, Debug)]
+pub struct RunSpec {
+    pub index: usize,
+    pub name: String,
+    pub values: Vec<(String, Toml)>,
+}
+
+/// The swept parameters of a scenario, in file order.
+pub fn parameters(scenario: &Scenario) -> Result<Vec<(String, Vec<Toml>)>> {
+    let Some(sweep) = &scenario.sweep else {
+        bail!("{}: no [sweep] table", scenario.path.display());
+    };
+    let mut out = Vec::new();
+    for (key, value) in flatten(sweep) {
+        match value {
+            Toml::Array(values) if !values.is_empty() => out.push((key, values)),
+            _ => bail!("{}: sweep.\"{key}\" must be a non-empty array of values", scenario.path.display()),
+        }
+    }
+    if out.is_empty() {
+        bail!("{}: the [sweep] table is empty", scenario.path.display());
+    }
+    Ok(out)
+}
+
+/// A value as it appears in names and in the summary.
+pub fn show(v: &Toml) -> String {
+    match v {
+        Toml::String(s) => s.clone(),
+        Toml::Float(x) => ryu::Buffer::new().format(*x).to_string(),
+        other => other.to_string(),
+    }
+}
+
+fn sanitize(s: &str) -> String {
+    s.chars()
+        .filter(|c| !matches!(c, '[' | ']' | '"'))
+        .map(|c| if c.is_ascii_alphanumeric() || "._=+-".contains(c) { c } else { '_' })
+        .collect()
+}
+
+/// The Cartesian product, the first parameter varying slowest.
+pub fn runs(params: &[(String, Vec<Toml>)]) -> Vec<RunSpec> {
+    let total: usize = params.iter().map(|(_, v)| v.len()).product();
+    (0..total)
+        .map(|index| {
+            let mut rest = index;
+            let mut values = vec![(String::new(), Toml::Boolean(false)); params.len()];
+            for (p, (key, list)) in params.iter().enumerate().rev() {
+                values[p] = (key.clone(), list[rest % list.len()].clone());
+                rest /= list.len();
+            }
+            let name = values
+                .iter()
+                .map(|(k, v)| {
+                    let short = k.split_once('.').map_or(k.as_str(), |x| x.1);
+                    sanitize(&format!("{short}={}", show(v)))
+                })
+                .collect::<Vec<_>>()
+                .join("_");
+            RunSpec { index, name, values }
+        })
+        .collect()
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+}
+
+fn summary_header(params: &[(String, Vec<Toml>)]) -> String {
+    let mut cols = vec!["run".to_string(), "name".to_string()];
+    cols.extend(params.iter().map(|(k, _)| k.clone()));
+    cols.push("status".into());
+    cols.extend(crate::metrics::SUMMARY.iter().map(|s| s.to_string()));
+    cols.iter().map(|c| csv_field(c)).collect::<Vec<_>>().join(",")
+}
+
+/// Options of `cosim sweep`.
+#[derive(Clone, Debug)]
+pub struct SweepOptions {
+    pub jobs: usize,
+    pub shard: Option<Shard>,
+    pub mode: Mode,
+    /// Re-use instances across runs (fmi2Reset) instead of instantiating for every run.
+    pub reuse: bool,
+    pub progress: bool,
+}
+
+/// The result of a sweep: how many runs failed.
+pub struct SweepReport {
+    pub runs: usize,
+    pub failed: Vec<(usize, String)>,
+}
+
+pub fn sweep(scenario: &Scenario, fmus: &[Arc<Fmu>], out: &Path, opts: &SweepOptions) -> Result<SweepReport> {
+    let params = parameters(scenario)?;
+    let all = runs(&params);
+    // Validate every run before starting any (cheap: no FMU is instantiated).
+    for r in &all {
+        let p = plan::build(scenario, fmus, &r.values).with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
+        if r.index == 0 {
+            for w in &p.warnings {
+                eprintln!("cosim: warning: {w}");
+            }
+        }
+    }
+    let selected: Vec<&RunSpec> = all.iter().filter(|r| opts.shard.is_none_or(|s| s.contains(r.index))).collect();
+    std::fs::create_dir_all(out.join("runs")).with_context(|| format!("cannot create {}", out.display()))?;
+
+    let bar = if opts.progress {
+        indicatif::ProgressBar::new(selected.len() as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta} {msg}")
+            .expect("valid template"),
+    );
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(opts.jobs.max(1)).build().context("cannot start worker threads")?;
+    let rows: Vec<(usize, String, Option<String>)> = pool.install(|| {
+        selected
+            .par_iter()
+            .map(|r| {
+                let dir = out.join("runs").join(format!("{:04}-{}", r.index, r.name));
+                let result = plan::build(scenario, fmus, &r.values)
+                    .and_then(|p| run::execute(&p, opts.mode, &dir, opts.reuse));
+                let mut values: Vec<String> = vec![r.index.to_string(), csv_field(&r.name)];
+                values.extend(r.values.iter().map(|(_, v)| csv_field(&show(v))));
+                let (status, metrics, error) = match result {
+                    Ok(rep) => match rep.error {
+                        None => ("ok", crate::metrics::summary_values(&rep.metrics), None),
+                        Some(e) => ("error", crate::metrics::summary_values(&rep.metrics), Some(format!("{e:#}"))),
+                    },
+                    Err(e) => ("error", vec![String::new(); crate::metrics::SUMMARY.len()], Some(format!("{e:#}"))),
+                };
+                values.push(status.into());
+                values.extend(metrics);
+                bar.inc(1);
+                (r.index, values.join(","), error)
+            })
+            .collect()
+    });
+    pool.broadcast(|_| run::clear_pool());
+    bar.finish_and_clear();
+
+    let mut text = summary_header(&params) + "\n";
+    let mut failed = Vec::new();
+    for (index, line, error) in &rows {
+        text.push_str(line);
+        text.push('\n');
+        if let Some(e) = error {
+            failed.push((*index, e.clone()));
+        }
+    }
+    std::fs::write(out.join("summary.csv"), &text).context("cannot write summary.csv")?;
+    let info = json!({
+        "scenario": std::path::absolute(&scenario.path).unwrap_or(scenario.path.clone()).display().to_string(),
+        "runs": all.len(),
+        "parameters": params.iter().map(|(k, v)| json!({"name": k, "values": v.iter().map(show).collect::<Vec<_>>()})).collect::<Vec<_>>(),
+        "shard": opts.shard.map(|s| format!("{}/{}", s.k, s.n)),
+    });
+    std::fs::write(out.join("sweep.json"), serde_json::to_string_pretty(&info).expect("json") + "\n")
+        .context("cannot write sweep.json")?;
+    Ok(SweepReport { runs: selected.len(), failed })
+}
+
+/// Joins the summaries of shard directories into `out/summary.csv`, byte for byte the summary
+/// of the unsharded sweep; fails on differing headers, duplicated or missing runs.
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<usize> {
+    let mut header: Option<String> = None;
+    let mut rows: BTreeMap<usize, String> = BTreeMap::new();
+    let mut total: Option<u64> = None;
+    for d in dirs {
+        let path = d.join("summary.csv");
+        let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+        let mut lines = text.lines();
+        let h = lines.next().with_context(|| format!("{} is empty", path.display()))?.to_string();
+        match &header {
+            None => header = Some(h),
+            Some(prev) if *prev != h => bail!("{}: its header differs from the first summary's (another sweep?)", path.display()),
+            _ => {}
+        }
+        for line in lines.filter(|l| !l.is_empty()) {
+            let index: usize = line
+                .split(',')
+                .next()
+                .and_then(|i| i.parse().ok())
+                .with_context(|| format!("{}: a row does not start with a run index: {line}", path.display()))?;
+            if rows.insert(index, line.to_string()).is_some() {
+                bail!("run {index} appears in more than one summary (overlapping shards?)");
+            }
+        }
+        if let Ok(info) = std::fs::read_to_string(d.join("sweep.json")) {
+            let runs = serde_json::from_str::<serde_json::Value>(&info).ok().and_then(|v| v["runs"].as_u64());
+            match (total, runs) {
+                (Some(t), Some(r)) if t != r => bail!("{}: sweep.json says {r} runs, another shard says {t}", d.display()),
+                (None, r) => total = r,
+                _ => {}
+            }
+        }
+    }
+    let header = header.context("cosim merge: no directories given")?;
+    if let Some(t) = total {
+        let missing: Vec<String> = (0..t as usize).filter(|i| !rows.contains_key(i)).map(|i| i.to_string()).collect();
+        if !missing.is_empty() {
+            bail!("the shards miss {} run(s): {}", missing.len(), missing.join(", "));
+        }
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let mut text = header + "\n";
+    for line in rows.values() {
+        text.push_str(line);
+        text.push('\n');
+    }
+    std::fs::write(out.join("summary.csv"), text).context("cannot write the merged summary.csv")?;
+    Ok(rows.len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cartesian_product_first_key_slowest() {
+        let params = vec![
+            ("c.a[3]".to_string(), vec![Toml::Float(0.5), Toml::Float(0.68)]),
+            ("c.mode".to_string(), vec![Toml::String("x".into()), Toml::String("y".into()), Toml::String("z".into())]),
+        ];
+        let r = runs(&params);
+        assert_eq!(r.len(), 6);
+        assert_eq!(r[0].name, "a3=0.5_mode=x");
+        assert_eq!(r[4].name, "a3=0.68_mode=y");
+        assert_eq!(show(&r[5].values[1].1), "z");
+    }
+
+    #[test]
+    fn shards_partition_the_runs() {
+        let s: Shard = "2/3".parse().unwrap();
+        assert!(s.contains(1) && s.contains(4) && !s.contains(0));
+        for bad in ["0/3", "4/3", "x", "1/0", "1-3"] {
+            assert!(bad.parse::<Shard>().is_err(), "{bad}");
+        }
+        let shards: Vec<Shard> = (1..=3).map(|k| Shard { k, n: 3 }).collect();
+        for i in 0..20 {
+            assert_eq!(shards.iter().filter(|s| s.contains(i)).count(), 1);
+        }
+    }
+}

@@ -1,0 +1,426 @@
+//! The parts of modelDescription.xml (FMI 2.0.4 section 2.2) the master needs, read with
+//! roxmltree: the `fmi` crate's schema does not carry units of Real variables nor the items of
+//! enumeration types, which validation needs.
+
+use std::collections::HashMap;
+
+use anyhow::{Context, Result, bail};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+impl VarType {
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+            VarType::Enumeration => "Enumeration",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+impl Causality {
+    fn parse(s: &str) -> Option<Causality> {
+        Some(match s {
+            "parameter" => Causality::Parameter,
+            "calculatedParameter" => Causality::CalculatedParameter,
+            "input" => Causality::Input,
+            "output" => Causality::Output,
+            "local" => Causality::Local,
+            "independent" => Causality::Independent,
+            _ => return None,
+        })
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    fn parse(s: &str) -> Option<Variability> {
+        Some(match s {
+            "constant" => Variability::Constant,
+            "fixed" => Variability::Fixed,
+            "tunable" => Variability::Tunable,
+            "discrete" => Variability::Discrete,
+            "continuous" => Variability::Continuous,
+            _ => return None,
+        })
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// A `start` attribute, typed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl std::fmt::Display for Start {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Start::Real(x) => write!(f, "{x}"),
+            Start::Integer(i) => write!(f, "{i}"),
+            Start::Boolean(b) => write!(f, "{b}"),
+            Start::String(s) => write!(f, "{s:?}"),
+        }
+    }
+}
+
+/// An enumeration type: items (name, value).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnumType {
+    pub name: String,
+    pub items: Vec<(String, i32)>,
+}
+
+impl EnumType {
+    pub fn value_of(&self, item: &str) -> Option<i32> {
+        self.items.iter().find(|(n, _)| n == item).map(|(_, v)| *v)
+    }
+    pub fn item_of(&self, value: i32) -> Option<&str> {
+        self.items.iter().find(|(_, v)| *v == value).map(|(n, _)| n.as_str())
+    }
+    pub fn item_list(&self) -> String {
+        self.items.iter().map(|(n, v)| format!("{n} ({v})")).collect::<Vec<_>>().join(", ")
+    }
+}
+
+/// One `ScalarVariable`.
+#[derive(Clone, Debug)]
+pub struct Variable {
+    pub name: String,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<String>,
+    pub unit: Option<String>,
+    pub declared_type: Option<String>,
+    pub start: Option<Start>,
+    pub description: String,
+}
+
+/// A unit of `UnitDefinitions`: exponents of kg, m, s, A, K, mol, cd, rad, factor, offset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnitDef {
+    pub exponents: [i32; 8],
+    pub factor: f64,
+    pub offset: f64,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DefaultExperiment {
+    pub start: Option<f64>,
+    pub stop: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub step: Option<f64>,
+}
+
+/// The model description of a Co-Simulation FMU.
+#[derive(Clone, Debug)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    pub description: String,
+    pub generation_tool: String,
+    pub model_identifier: String,
+    pub can_handle_variable_step: bool,
+    pub can_get_and_set_state: bool,
+    pub can_serialize_state: bool,
+    pub can_interpolate_inputs: bool,
+    pub max_output_derivative_order: u32,
+    pub needs_execution_tool: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub default_experiment: DefaultExperiment,
+    pub variables: Vec<Variable>,
+    pub units: HashMap<String, UnitDef>,
+    pub enums: HashMap<String, EnumType>,
+    by_name: HashMap<String, usize>,
+}
+
+fn attr_bool(node: roxmltree::Node, name: &str) -> bool {
+    matches!(node.attribute(name), Some("true" | "1"))
+}
+
+fn attr_f64(node: roxmltree::Node, name: &str, what: &str) -> Result<Option<f64>> {
+    node.attribute(name)
+        .map(|s| s.trim().parse::<f64>().with_context(|| format!("{what}: attribute {name}=\"{s}\" is not a number")))
+        .transpose()
+}
+
+impl ModelDescription {
+    pub fn parse(xml: &str) -> Result<ModelDescription> {
+        let doc = roxmltree::Document::parse(xml).context("modelDescription.xml is not well-formed XML")?;
+        let root = doc.root_element();
+        if root.tag_name().name() != "fmiModelDescription" {
+            bail!("modelDescription.xml: the root element is <{}>, not <fmiModelDescription>", root.tag_name().name());
+        }
+        let fmi_version = root.attribute("fmiVersion").unwrap_or("").to_string();
+        if fmi_version != "2.0" {
+            bail!("modelDescription.xml: fmiVersion=\"{fmi_version}\"; this master imports FMI 2.0 only");
+        }
+        let child = |name: &str| root.children().find(|n| n.has_tag_name(name));
+        let cs = child("CoSimulation")
+            .context("modelDescription.xml: no <CoSimulation> element (this master runs Co-Simulation FMUs only)")?;
+        let model_identifier =
+            cs.attribute("modelIdentifier").context("<CoSimulation> has no modelIdentifier")?.to_string();
+
+        let mut default_experiment = DefaultExperiment::default();
+        if let Some(de) = child("DefaultExperiment") {
+            default_experiment = DefaultExperiment {
+                start: attr_f64(de, "startTime", "DefaultExperiment")?,
+                stop: attr_f64(de, "stopTime", "DefaultExperiment")?,
+                tolerance: attr_f64(de, "tolerance", "DefaultExperiment")?,
+                step: attr_f64(de, "stepSize", "DefaultExperiment")?,
+            };
+        }
+
+        let mut units = HashMap::new();
+        if let Some(ud) = child("UnitDefinitions") {
+            for u in ud.children().filter(|n| n.has_tag_name("Unit")) {
+                let name = u.attribute("name").unwrap_or("").to_string();
+                let mut def = UnitDef { exponents: [0; 8], factor: 1.0, offset: 0.0 };
+                if let Some(b) = u.children().find(|n| n.has_tag_name("BaseUnit")) {
+                    for (k, base) in ["kg", "m", "s", "A", "K", "mol", "cd", "rad"].iter().enumerate() {
+                        if let Some(v) = b.attribute(*base) {
+                            def.exponents[k] = v.trim().parse().with_context(|| format!("unit {name}: {base}=\"{v}\""))?;
+                        }
+                    }
+                    def.factor = attr_f64(b, "factor", "BaseUnit")?.unwrap_or(1.0);
+                    def.offset = attr_f64(b, "offset", "BaseUnit")?.unwrap_or(0.0);
+                }
+                units.insert(name, def);
+            }
+        }
+
+        // SimpleTypes: enumeration items, and the unit a Real type gives its variables.
+        let mut enums = HashMap::new();
+        let mut type_units: HashMap<String, String> = HashMap::new();
+        if let Some(td) = child("TypeDefinitions") {
+            for st in td.children().filter(|n| n.has_tag_name("SimpleType")) {
+                let name = st.attribute("name").unwrap_or("").to_string();
+                if let Some(e) = st.children().find(|n| n.has_tag_name("Enumeration")) {
+                    let mut items = Vec::new();
+                    for it in e.children().filter(|n| n.has_tag_name("Item")) {
+                        let item = it.attribute("name").unwrap_or("").to_string();
+                        let value = it
+                            .attribute("value")
+                            .and_then(|v| v.trim().parse::<i32>().ok())
+                            .with_context(|| format!("enumeration {name}: item {item} has no integer value"))?;
+                        items.push((item, value));
+                    }
+                    enums.insert(name.clone(), EnumType { name, items });
+                } else if let Some(r) = st.children().find(|n| n.has_tag_name("Real")) {
+                    if let Some(u) = r.attribute("unit") {
+                        type_units.insert(name, u.to_string());
+                    }
+                }
+            }
+        }
+
+        let mv = child("ModelVariables").context("modelDescription.xml: no <ModelVariables>")?;
+        let mut variables = Vec::new();
+        for sv in mv.children().filter(|n| n.has_tag_name("ScalarVariable")) {
+            let name = sv.attribute("name").context("a ScalarVariable has no name")?.to_string();
+            let what = format!("variable `{name}`");
+            let vr = sv
+                .attribute("valueReference")
+                .and_then(|v| v.trim().parse::<u32>().ok())
+                .with_context(|| format!("{what}: no valid valueReference"))?;
+            let causality = match sv.attribute("causality") {
+                None => Causality::Local,
+                Some(c) => Causality::parse(c).with_context(|| format!("{what}: causality=\"{c}\""))?,
+            };
+            let elem = sv
+                .children()
+                .find(|n| n.is_element())
+                .with_context(|| format!("{what}: no type element (Real, Integer, ...)"))?;
+            let ty = match elem.tag_name().name() {
+                "Real" => VarType::Real,
+                "Integer" => VarType::Integer,
+                "Boolean" => VarType::Boolean,
+                "String" => VarType::String,
+                "Enumeration" => VarType::Enumeration,
+                other => bail!("{what}: unknown type element <{other}>"),
+            };
+            let variability = match sv.attribute("variability") {
+                None if ty == VarType::Real => Variability::Continuous,
+                None => Variability::Discrete,
+                Some(v) => Variability::parse(v).with_context(|| format!("{what}: variability=\"{v}\""))?,
+            };
+            let declared_type = elem.attribute("declaredType").map(str::to_string);
+            let unit = elem
+                .attribute("unit")
+                .map(str::to_string)
+                .or_else(|| declared_type.as_ref().and_then(|t| type_units.get(t).cloned()));
+            let start = match elem.attribute("start") {
+                None => None,
+                Some(s) => Some(match ty {
+                    VarType::Real => Start::Real(s.trim().parse().with_context(|| format!("{what}: start=\"{s}\""))?),
+                    VarType::Integer | VarType::Enumeration => {
+                        Start::Integer(s.trim().parse().with_context(|| format!("{what}: start=\"{s}\""))?)
+                    }
+                    VarType::Boolean => Start::Boolean(matches!(s.trim(), "true" | "1")),
+                    VarType::String => Start::String(s.to_string()),
+                }),
+            };
+            if ty == VarType::Enumeration {
+                let t = declared_type.as_deref().with_context(|| format!("{what}: an Enumeration needs a declaredType"))?;
+                if !enums.contains_key(t) {
+                    bail!("{what}: declaredType=\"{t}\" is not an enumeration of TypeDefinitions");
+                }
+            }
+            variables.push(Variable {
+                name,
+                vr,
+                ty,
+                causality,
+                variability,
+                initial: sv.attribute("initial").map(str::to_string),
+                unit,
+                declared_type,
+                start,
+                description: sv.attribute("description").unwrap_or("").to_string(),
+            });
+        }
+        let by_name = variables.iter().enumerate().map(|(i, v)| (v.name.clone(), i)).collect();
+        Ok(ModelDescription {
+            fmi_version,
+            model_name: root.attribute("modelName").unwrap_or("").to_string(),
+            guid: root.attribute("guid").context("modelDescription.xml has no guid")?.to_string(),
+            description: root.attribute("description").unwrap_or("").to_string(),
+            generation_tool: root.attribute("generationTool").unwrap_or("").to_string(),
+            model_identifier,
+            can_handle_variable_step: attr_bool(cs, "canHandleVariableCommunicationStepSize"),
+            can_get_and_set_state: attr_bool(cs, "canGetAndSetFMUstate"),
+            can_serialize_state: attr_bool(cs, "canSerializeFMUstate"),
+            can_interpolate_inputs: attr_bool(cs, "canInterpolateInputs"),
+            max_output_derivative_order: cs
+                .attribute("maxOutputDerivativeOrder")
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(0),
+            needs_execution_tool: attr_bool(cs, "needsExecutionTool"),
+            can_be_instantiated_only_once_per_process: attr_bool(cs, "canBeInstantiatedOnlyOncePerProcess"),
+            default_experiment,
+            variables,
+            units,
+            enums,
+            by_name,
+        })
+    }
+
+    pub fn variable(&self, name: &str) -> Option<&Variable> {
+        self.by_name.get(name).map(|&i| &self.variables[i])
+    }
+
+    pub fn has(&self, name: &str) -> bool {
+        self.by_name.contains_key(name)
+    }
+
+    pub fn enum_type(&self, v: &Variable) -> Option<&EnumType> {
+        v.declared_type.as_ref().and_then(|t| self.enums.get(t))
+    }
+
+    /// Whether a start value may be given for `v` (a parameter, an input, or a variable with
+    /// initial = exact/approx; FMI 2.0.4 section 2.2.7).
+    pub fn settable_start(v: &Variable) -> Result<(), String> {
+        if v.variability == Variability::Constant {
+            return Err("it is a constant".into());
+        }
+        match v.causality {
+            Causality::Parameter | Causality::Input => Ok(()),
+            Causality::CalculatedParameter => Err("it is a calculatedParameter, computed by the FMU".into()),
+            Causality::Independent => Err("it is the independent variable".into()),
+            Causality::Output | Causality::Local => match v.initial.as_deref() {
+                Some("exact" | "approx") => Ok(()),
+                _ => Err(format!("it is an {} computed by the FMU (initial = calculated)", v.causality.name())),
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{abc}" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="M" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Mode"><Enumeration><Item name="a" value="1"/><Item name="b" value="2"/></Enumeration></SimpleType>
+    <SimpleType name="Force"><Real unit="N"/></SimpleType>
+  </TypeDefinitions>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="1" causality="input"><Real start="0" declaredType="Force"/></ScalarVariable>
+    <ScalarVariable name="mode" valueReference="2" causality="parameter" variability="fixed"><Enumeration declaredType="Mode" start="2"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="3" causality="output"><Real unit="N"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn reads_units_enums_and_default_experiment() {
+        let md = ModelDescription::parse(XML).unwrap();
+        assert_eq!(md.guid, "{abc}");
+        assert_eq!(md.default_experiment.step, Some(0.001));
+        assert!(md.can_handle_variable_step);
+        let u = md.variable("u").unwrap();
+        assert_eq!(u.unit.as_deref(), Some("N"));
+        assert_eq!(u.variability, Variability::Continuous);
+        let m = md.variable("mode").unwrap();
+        assert_eq!(md.enum_type(m).unwrap().value_of("b"), Some(2));
+        assert_eq!(m.start, Some(Start::Integer(2)));
+        assert!(ModelDescription::settable_start(md.variable("y").unwrap()).is_err());
+    }
+}

@@ -1,0 +1,168 @@
+//! The `cosim` command line.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+
+use orchestrator::batch::{self, Shard, SweepOptions};
+use orchestrator::run::{self, Mode};
+use orchestrator::{fmu, info, plan, scenario::Scenario};
+
+/// Co-simulate FMI 2.0 Co-Simulation FMUs: fixed step, Jacobi.
+#[derive(Parser)]
+#[command(name = "cosim", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scenario: writes results.csv (or the scenario's `output`), run.json and
+    /// metrics.json into --out.
+    Run {
+        /// The scenario file (TOML).
+        scenario: PathBuf,
+        /// Output directory (created).
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Link the models natively instead of going through the FMI C ABI.
+        #[arg(long)]
+        native: bool,
+    },
+    /// Run the scenario's [sweep] (the Cartesian product of its parameter lists) in parallel.
+    Sweep {
+        scenario: PathBuf,
+        /// Output directory: runs/<index>-<name>/, summary.csv, sweep.json.
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Worker threads (default: the number of cores).
+        #[arg(long, short)]
+        jobs: Option<usize>,
+        /// Run only the runs i with i % N == K - 1 (K from 1 to N), e.g. for a Slurm job array.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<Shard>,
+        #[arg(long)]
+        native: bool,
+        /// Instantiate afresh for every run instead of re-using instances with fmi2Reset.
+        #[arg(long)]
+        no_reuse: bool,
+    },
+    /// Join the summary.csv of shard directories into one, equal to an unsharded sweep's.
+    Merge {
+        /// Shard output directories.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Where the merged summary.csv goes.
+        #[arg(long, short)]
+        out: PathBuf,
+    },
+    /// Show an FMU's variables (causality, variability, type, unit, start), capabilities and
+    /// default experiment.
+    Info { fmu: PathBuf },
+    /// Validate a scenario (and every run of its sweep) without running it.
+    Check { scenario: PathBuf },
+}
+
+fn mode(native: bool) -> Mode {
+    if native { Mode::Native } else { Mode::Fmi }
+}
+
+fn load(path: &PathBuf) -> Result<(Scenario, Vec<std::sync::Arc<fmu::Fmu>>)> {
+    let s = Scenario::load(path)?;
+    let fmus = plan::load_fmus(&s)?;
+    Ok((s, fmus))
+}
+
+fn main_inner() -> Result<()> {
+    let cli = Cli::parse();
+    orchestrator::register_native_models();
+    match cli.command {
+        Command::Run { scenario, out, native } => {
+            let (s, fmus) = load(&scenario)?;
+            let p = plan::build(&s, &fmus, &[])?;
+            for w in &p.warnings {
+                eprintln!("cosim: warning: {w}");
+            }
+            let report = run::execute(&p, mode(native), &out, false)?;
+            if let Some(e) = report.error {
+                return Err(e.context(format!(
+                    "the run stopped; the rows up to the failure are in {}",
+                    out.join(&p.output).display()
+                )));
+            }
+            let m = &report.metrics;
+            eprintln!(
+                "cosim: {} steps in {:.3} s ({:.0}x real time) -> {}",
+                p.steps,
+                m["wall_time"].as_f64().unwrap_or(0.0),
+                m["real_time_factor"].as_f64().unwrap_or(0.0),
+                out.display()
+            );
+            Ok(())
+        }
+        Command::Sweep { scenario, out, jobs, shard, native, no_reuse } => {
+            let (s, fmus) = load(&scenario)?;
+            let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+            let opts = SweepOptions { jobs, shard, mode: mode(native), reuse: !no_reuse, progress: true };
+            let rep = batch::sweep(&s, &fmus, &out, &opts)?;
+            if !rep.failed.is_empty() {
+                for (i, e) in &rep.failed {
+                    eprintln!("cosim: run {i} failed: {e}");
+                }
+                bail!("{} of {} runs failed (see {})", rep.failed.len(), rep.runs, out.join("summary.csv").display());
+            }
+            eprintln!("cosim: {} runs -> {}", rep.runs, out.join("summary.csv").display());
+            Ok(())
+        }
+        Command::Merge { dirs, out } => {
+            let n = batch::merge(&dirs, &out)?;
+            eprintln!("cosim: merged {n} runs -> {}", out.join("summary.csv").display());
+            Ok(())
+        }
+        Command::Info { fmu } => {
+            let f = fmu::Fmu::load(&fmu)?;
+            print!("{}", info::describe(&f));
+            Ok(())
+        }
+        Command::Check { scenario } => {
+            let (s, fmus) = load(&scenario)?;
+            let p = plan::build(&s, &fmus, &[])?;
+            for w in &p.warnings {
+                eprintln!("cosim: warning: {w}");
+            }
+            let mut runs = 1;
+            if s.sweep.is_some() {
+                let params = batch::parameters(&s)?;
+                let all = batch::runs(&params);
+                for r in &all {
+                    plan::build(&s, &fmus, &r.values).with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
+                }
+                runs = all.len();
+            }
+            println!(
+                "{}: ok ({} instances, {} connections, {} source-driven inputs, {} recorded variables, {} steps, {} run(s))",
+                scenario.display(),
+                p.instances.len(),
+                p.links.len(),
+                p.sources.iter().map(|s| s.targets.len()).sum::<usize>(),
+                p.columns.len(),
+                p.steps,
+                runs
+            );
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    match main_inner() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("cosim: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

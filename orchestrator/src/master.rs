@@ -1,0 +1,269 @@
+//! The fixed-step Jacobi master (FMI 2.0 CS, section 4).
+//!
+//! Initialization: fmi2SetupExperiment, the start values (in the Instantiated state, as fmpy
+//! does), fmi2EnterInitializationMode, fmi2ExitInitializationMode. Then at every
+//! communication point t_k = start + k * step (k = 0..=N, no accumulation): read every output,
+//! set every input (connections, then sources evaluated at t_k), record row k; for k < N
+//! call fmi2DoStep(t_k, step) on every instance. Row k therefore holds the outputs after the
+//! step that ended at t_k and the inputs set at t_k.
+//!
+//! One batched fmi2Get*/fmi2Set* call per instance and type per communication point, into
+//! buffers allocated once: the loop allocates nothing.
+
+use std::time::Instant;
+
+use anyhow::{Result, anyhow, bail};
+
+use crate::plan::{Kind, Plan, Side, Slot, Value};
+use crate::recorder::Recorder;
+use crate::slave::{Failure, Slave, Status};
+use crate::sources::Signal;
+
+/// Value references and values of one side of an instance.
+#[derive(Default)]
+struct Buffers {
+    real_vr: Vec<u32>,
+    real: Vec<f64>,
+    int_vr: Vec<u32>,
+    int: Vec<i32>,
+    bool_vr: Vec<u32>,
+    bool: Vec<i32>,
+}
+
+impl Buffers {
+    fn new(io: &crate::plan::IoSet) -> Buffers {
+        let vrs = |l: &Vec<(u32, String)>| l.iter().map(|(v, _)| *v).collect::<Vec<_>>();
+        Buffers {
+            real_vr: vrs(&io.real),
+            real: vec![0.0; io.real.len()],
+            int_vr: vrs(&io.int),
+            int: vec![0; io.int.len()],
+            bool_vr: vrs(&io.bool),
+            bool: vec![0; io.bool.len()],
+        }
+    }
+
+    fn get(&self, kind: Kind, index: usize) -> f64 {
+        match kind {
+            Kind::Real => self.real[index],
+            Kind::Int => f64::from(self.int[index]),
+            Kind::Bool => f64::from(self.bool[index]),
+        }
+    }
+
+    fn set(&mut self, kind: Kind, index: usize, value: f64) {
+        match kind {
+            Kind::Real => self.real[index] = value,
+            Kind::Int => self.int[index] = value as i32,
+            Kind::Bool => self.bool[index] = i32::from(value != 0.0),
+        }
+    }
+}
+
+/// What a completed (or failed) simulation leaves.
+pub struct Outcome {
+    /// Rows written to the results.
+    pub rows: u64,
+    /// Probe values, row-major (`plan.probes.len()` per row).
+    pub probes: Vec<f64>,
+    /// Seconds spent in initialization and in the stepping loop.
+    pub init_seconds: f64,
+    pub loop_seconds: f64,
+}
+
+/// A run that stopped on an FMU failure: the error, and what was recorded until then.
+pub struct Stopped {
+    pub error: anyhow::Error,
+    pub outcome: Outcome,
+}
+
+fn fail(plan: &Plan, instance: usize, call: &str, t: f64, f: Failure) -> anyhow::Error {
+    let name = &plan.instances[instance].name;
+    let log = crate::fmu_log::messages(name);
+    let log = if log.is_empty() { "(the FMU logged nothing)".to_string() } else { log };
+    anyhow!("instance `{name}`: {call} returned {f} at t = {t}\nFMU log of `{name}`:\n{log}")
+}
+
+struct Runtime<'a> {
+    plan: &'a Plan,
+    reads: Vec<Buffers>,
+    writes: Vec<Buffers>,
+    signals: Vec<Signal>,
+    source_out: Vec<Vec<f64>>,
+    scratch: Vec<f64>,
+    row: Vec<f64>,
+}
+
+impl Runtime<'_> {
+    fn read_outputs(&mut self, slaves: &mut [Box<dyn Slave>], t: f64) -> Result<()> {
+        for (i, (s, b)) in slaves.iter_mut().zip(&mut self.reads).enumerate() {
+            let check = |r: Status, call: &str| r.map_err(|f| fail(self.plan, i, call, t, f));
+            check(s.get_real(&b.real_vr, &mut b.real), "fmi2GetReal")?;
+            check(s.get_integer(&b.int_vr, &mut b.int), "fmi2GetInteger")?;
+            check(s.get_boolean(&b.bool_vr, &mut b.bool), "fmi2GetBoolean")?;
+        }
+        Ok(())
+    }
+
+    fn set_inputs(&mut self, slaves: &mut [Box<dyn Slave>], t: f64) -> Result<()> {
+        for l in &self.plan.links {
+            let v = self.reads[l.from.instance].get(l.from.kind, l.from.index);
+            match l.from.kind {
+                // Integers and booleans are copied as such (the f64 round trip is exact).
+                Kind::Real => self.writes[l.to.instance].real[l.to.index] = self.reads[l.from.instance].real[l.from.index],
+                kind => self.writes[l.to.instance].set(kind, l.to.index, v),
+            }
+        }
+        for ((src, signal), out) in self.plan.sources.iter().zip(&self.signals).zip(&mut self.source_out) {
+            signal.eval(t, out, &mut self.scratch);
+            for (slot, v) in src.targets.iter().zip(out.iter()) {
+                self.writes[slot.instance].set(slot.kind, slot.index, *v);
+            }
+        }
+        for (i, (s, b)) in slaves.iter_mut().zip(&self.writes).enumerate() {
+            let check = |r: Status, call: &str| r.map_err(|f| fail(self.plan, i, call, t, f));
+            check(s.set_real(&b.real_vr, &b.real), "fmi2SetReal")?;
+            check(s.set_integer(&b.int_vr, &b.int), "fmi2SetInteger")?;
+            check(s.set_boolean(&b.bool_vr, &b.bool), "fmi2SetBoolean")?;
+        }
+        Ok(())
+    }
+
+    fn value(&self, side: Side, slot: Slot) -> f64 {
+        match side {
+            Side::Read => self.reads[slot.instance].get(slot.kind, slot.index),
+            Side::Write => self.writes[slot.instance].get(slot.kind, slot.index),
+        }
+    }
+
+    fn record(&mut self, recorder: &mut Recorder, t: f64, probes: &mut Vec<f64>) -> Result<()> {
+        for (k, c) in self.plan.columns.iter().enumerate() {
+            self.row[k] = self.value(c.side, c.slot);
+        }
+        recorder.row(t, &self.row)?;
+        for (_, slot) in &self.plan.probes {
+            probes.push(self.value(Side::Read, *slot));
+        }
+        Ok(())
+    }
+}
+
+/// Initializes the instances and runs the plan, writing rows to `recorder`.
+pub fn simulate(
+    plan: &Plan,
+    slaves: &mut [Box<dyn Slave>],
+    recorder: &mut Recorder,
+) -> std::result::Result<Outcome, Box<Stopped>> {
+    let t_init = Instant::now();
+    let mut outcome = Outcome { rows: 0, probes: Vec::new(), init_seconds: 0.0, loop_seconds: 0.0 };
+    let mut rt = Runtime {
+        plan,
+        reads: plan.instances.iter().map(|i| Buffers::new(&i.reads)).collect(),
+        writes: plan.instances.iter().map(|i| Buffers::new(&i.writes)).collect(),
+        signals: plan.sources.iter().map(|s| s.signal.clone()).collect(),
+        source_out: plan.sources.iter().map(|s| vec![0.0; s.signal.width()]).collect(),
+        scratch: Vec::new(),
+        row: vec![0.0; plan.columns.len()],
+    };
+    let dims = plan.sources.iter().map(|s| s.signal.width()).max().unwrap_or(0);
+    rt.scratch = vec![0.0; 3 * dims];
+    outcome.probes.reserve(plan.probes.len() * (plan.steps as usize + 1));
+
+    let stop = |error: anyhow::Error, outcome: Outcome| Box::new(Stopped { error, outcome });
+    if let Err(e) = initialize(plan, slaves, &mut rt) {
+        return Err(stop(e, outcome));
+    }
+    let t0 = plan.time(0);
+    let mut step0 = || -> Result<()> {
+        rt.read_outputs(slaves, t0)?;
+        rt.set_inputs(slaves, t0)?;
+        rt.record(recorder, t0, &mut outcome.probes)?;
+        Ok(())
+    };
+    if let Err(e) = step0() {
+        return Err(stop(e, outcome));
+    }
+    outcome.rows = 1;
+    outcome.init_seconds = t_init.elapsed().as_secs_f64();
+
+    let t_loop = Instant::now();
+    for k in 0..plan.steps {
+        let t = plan.time(k);
+        let next = plan.time(k + 1);
+        let mut advance = || -> Result<()> {
+            for (i, s) in slaves.iter_mut().enumerate() {
+                s.do_step(t, plan.step).map_err(|f| fail(plan, i, &format!("fmi2DoStep(t = {t}, h = {})", plan.step), t, f))?;
+            }
+            rt.read_outputs(slaves, next)?;
+            rt.set_inputs(slaves, next)?;
+            rt.record(recorder, next, &mut outcome.probes)?;
+            Ok(())
+        };
+        if let Err(e) = advance() {
+            outcome.loop_seconds = t_loop.elapsed().as_secs_f64();
+            return Err(stop(e, outcome));
+        }
+        outcome.rows += 1;
+    }
+    outcome.loop_seconds = t_loop.elapsed().as_secs_f64();
+    for (i, s) in slaves.iter_mut().enumerate() {
+        if let Err(f) = s.terminate() {
+            return Err(stop(fail(plan, i, "fmi2Terminate", plan.stop, f), outcome));
+        }
+    }
+    Ok(outcome)
+}
+
+fn initialize(plan: &Plan, slaves: &mut [Box<dyn Slave>], rt: &mut Runtime) -> Result<()> {
+    if slaves.len() != plan.instances.len() {
+        bail!("{} slaves for {} instances", slaves.len(), plan.instances.len());
+    }
+    let t = plan.start;
+    for (i, (inst, s)) in plan.instances.iter().zip(slaves.iter_mut()).enumerate() {
+        let check = |r: Status, call: &str| r.map_err(|f| fail(plan, i, call, t, f));
+        check(s.setup_experiment(plan.tolerance, plan.start, Some(plan.stop)), "fmi2SetupExperiment")?;
+        let (mut rv, mut r) = (Vec::new(), Vec::new());
+        let (mut iv, mut n) = (Vec::new(), Vec::new());
+        let (mut bv, mut b) = (Vec::new(), Vec::new());
+        let (mut sv, mut st) = (Vec::new(), Vec::new());
+        for sv_ in &inst.starts {
+            match &sv_.value {
+                Value::Real(x) => {
+                    rv.push(sv_.vr);
+                    r.push(*x);
+                }
+                Value::Integer(x) => {
+                    iv.push(sv_.vr);
+                    n.push(*x);
+                }
+                Value::Boolean(x) => {
+                    bv.push(sv_.vr);
+                    b.push(i32::from(*x));
+                }
+                Value::String(x) => {
+                    sv.push(sv_.vr);
+                    st.push(x.clone());
+                }
+            }
+        }
+        check(s.set_real(&rv, &r), "fmi2SetReal (start values)")?;
+        check(s.set_integer(&iv, &n), "fmi2SetInteger (start values)")?;
+        check(s.set_boolean(&bv, &b), "fmi2SetBoolean (start values)")?;
+        if !sv.is_empty() {
+            check(s.set_string(&sv, &st), "fmi2SetString (start values)")?;
+        }
+        check(s.enter_initialization_mode(), "fmi2EnterInitializationMode")?;
+        check(s.exit_initialization_mode(), "fmi2ExitInitializationMode")?;
+    }
+    // Offsets of relative minimum-jerk sources: read once after initialization.
+    for (src, signal) in plan.sources.iter().zip(&mut rt.signals) {
+        if let Signal::MinimumJerk { profile, .. } = signal {
+            for (k, (i, vr)) in src.relative_to.iter().enumerate() {
+                let mut v = [0.0];
+                slaves[*i].get_real(&[*vr], &mut v).map_err(|f| fail(plan, *i, "fmi2GetReal (relative_to)", t, f))?;
+                profile.offset[k] = v[0];
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,731 @@
+//! Validation and resolution: a [`Scenario`] checked against the model descriptions of its
+//! FMUs becomes a [`Plan`], the fully resolved run (value references, element-wise
+//! connections, typed start values, sources with their target slots, recorded columns).
+//! Every problem found is reported at once, each naming the scenario key or line.
+
+use std::collections::{HashMap, HashSet};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use anyhow::{Result, bail};
+use toml::Value as Toml;
+
+use crate::description::{Causality, ModelDescription, VarType, Variable};
+use crate::fmu::Fmu;
+use crate::names::{VarRef, parse_connection, split_elements};
+use crate::scenario::{Scenario, SourceSpec, flatten};
+use crate::sources::{MinimumJerk, Signal, TableSignal};
+
+/// The exchange buffers are grouped by FMI base type (one batched get/set call per type).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Kind {
+    Real,
+    /// Integer and Enumeration (both are fmi2Integer).
+    Int,
+    Bool,
+}
+
+impl Kind {
+    fn of(ty: VarType) -> Option<Kind> {
+        match ty {
+            VarType::Real => Some(Kind::Real),
+            VarType::Integer | VarType::Enumeration => Some(Kind::Int),
+            VarType::Boolean => Some(Kind::Bool),
+            VarType::String => None,
+        }
+    }
+}
+
+/// A position in an instance's read (outputs) or write (inputs) buffers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Slot {
+    pub instance: usize,
+    pub kind: Kind,
+    pub index: usize,
+}
+
+/// Value references of one side (reads or writes) of an instance, by kind, with the
+/// variable names (for the results header).
+#[derive(Clone, Debug, Default)]
+pub struct IoSet {
+    pub real: Vec<(u32, String)>,
+    pub int: Vec<(u32, String)>,
+    pub bool: Vec<(u32, String)>,
+}
+
+impl IoSet {
+    fn list(&mut self, kind: Kind) -> &mut Vec<(u32, String)> {
+        match kind {
+            Kind::Real => &mut self.real,
+            Kind::Int => &mut self.int,
+            Kind::Bool => &mut self.bool,
+        }
+    }
+    /// The index of `vr` in the list of its kind, adding it when new.
+    fn slot(&mut self, kind: Kind, vr: u32, name: &str) -> usize {
+        let list = self.list(kind);
+        match list.iter().position(|(v, _)| *v == vr) {
+            Some(i) => i,
+            None => {
+                list.push((vr, name.to_string()));
+                list.len() - 1
+            }
+        }
+    }
+}
+
+/// A typed value set on an FMU.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    pub fn to_json(&self) -> serde_json::Value {
+        match self {
+            Value::Real(x) => serde_json::json!(x),
+            Value::Integer(i) => serde_json::json!(i),
+            Value::Boolean(b) => serde_json::json!(b),
+            Value::String(s) => serde_json::json!(s),
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct StartValue {
+    pub name: String,
+    pub vr: u32,
+    pub value: Value,
+}
+
+#[derive(Debug)]
+pub struct PlannedInstance {
+    pub name: String,
+    pub fmu: Arc<Fmu>,
+    pub starts: Vec<StartValue>,
+    /// Outputs (and other recorded non-inputs) read at every communication point.
+    pub reads: IoSet,
+    /// Inputs set at every communication point.
+    pub writes: IoSet,
+}
+
+/// One element-wise connection.
+#[derive(Clone, Debug)]
+pub struct Link {
+    pub from: Slot,
+    pub to: Slot,
+    pub from_name: String,
+    pub to_name: String,
+}
+
+#[derive(Clone, Debug)]
+pub struct PlannedSource {
+    pub signal: Signal,
+    /// One write slot per value of the signal.
+    pub targets: Vec<Slot>,
+    pub target_names: Vec<String>,
+    /// `relative_to`: (instance, value reference) of Real variables read once after
+    /// initialization and used as the minimum-jerk offset.
+    pub relative_to: Vec<(usize, u32)>,
+}
+
+/// Which buffer a recorded column comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    Read,
+    Write,
+}
+
+#[derive(Clone, Debug)]
+pub struct Column {
+    pub name: String,
+    pub side: Side,
+    pub slot: Slot,
+}
+
+/// The fully resolved run.
+#[derive(Debug)]
+pub struct Plan {
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+    pub steps: u64,
+    pub tolerance: Option<f64>,
+    pub output: String,
+    pub instances: Vec<PlannedInstance>,
+    pub links: Vec<Link>,
+    pub sources: Vec<PlannedSource>,
+    pub columns: Vec<Column>,
+    /// Variables the metrics need (name "instance.variable", read slot), recorded in memory.
+    pub probes: Vec<(String, Slot)>,
+    pub warnings: Vec<String>,
+}
+
+impl Plan {
+    /// `t_k = start + k * step` (no accumulation).
+    pub fn time(&self, k: u64) -> f64 {
+        self.start + k as f64 * self.step
+    }
+
+    pub fn instance(&self, name: &str) -> Option<usize> {
+        self.instances.iter().position(|i| i.name == name)
+    }
+}
+
+/// Loads the FMUs of a scenario (each distinct path once).
+pub fn load_fmus(scenario: &Scenario) -> Result<Vec<Arc<Fmu>>> {
+    let base = scenario.base_dir();
+    let mut cache: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
+    let mut out = Vec::new();
+    for (i, inst) in scenario.instances.iter().enumerate() {
+        let path = base.join(&inst.fmu);
+        let key = std::path::absolute(&path).unwrap_or(path.clone());
+        let fmu = match cache.get(&key) {
+            Some(f) => f.clone(),
+            None => {
+                let f = Arc::new(Fmu::load(&path).map_err(|e| {
+                    e.context(format!("instances[{}] (`{}`): fmu = {:?}", i + 1, inst.name, inst.fmu))
+                })?);
+                cache.insert(key, f.clone());
+                f
+            }
+        };
+        out.push(fmu);
+    }
+    Ok(out)
+}
+
+fn find_instance(instances: &[PlannedInstance], name: &str) -> Option<usize> {
+    instances.iter().position(|i| i.name == name)
+}
+
+/// Resolves a reference to (instance, variables).
+fn resolve(instances: &[PlannedInstance], r: &VarRef) -> Result<(usize, Vec<Variable>), String> {
+    let i = find_instance(instances, &r.instance).ok_or_else(|| format!("no instance `{}`", r.instance))?;
+    let md = &instances[i].fmu.description;
+    let names = r.expand(|n| md.has(n)).map_err(|e| format!("{e} in instance `{}`", r.instance))?;
+    Ok((i, names.iter().map(|n| md.variable(n).expect("expanded").clone()).collect()))
+}
+
+/// Collects errors; `finish` fails with all of them.
+#[derive(Default)]
+struct Problems(Vec<String>);
+
+impl Problems {
+    fn push(&mut self, e: impl Into<String>) {
+        self.0.push(e.into());
+    }
+}
+
+fn units_match(a: &ModelDescription, ua: &str, b: &ModelDescription, ub: &str) -> bool {
+    if ua == ub {
+        return true;
+    }
+    match (a.units.get(ua), b.units.get(ub)) {
+        (Some(x), Some(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// Converts a TOML value to the typed value of `v`.
+pub fn typed_value(md: &ModelDescription, v: &Variable, value: &Toml) -> Result<Value, String> {
+    let got = value.type_str();
+    match (v.ty, value) {
+        (VarType::Real, Toml::Float(x)) => Ok(Value::Real(*x)),
+        (VarType::Real, Toml::Integer(i)) => Ok(Value::Real(*i as f64)),
+        (VarType::Integer, Toml::Integer(i)) => {
+            i32::try_from(*i).map(Value::Integer).map_err(|_| format!("{i} does not fit an fmi2Integer"))
+        }
+        (VarType::Boolean, Toml::Boolean(b)) => Ok(Value::Boolean(*b)),
+        (VarType::String, Toml::String(s)) => Ok(Value::String(s.clone())),
+        (VarType::Enumeration, Toml::String(item)) => {
+            let e = md.enum_type(v).expect("checked when parsing the description");
+            e.value_of(item)
+                .map(Value::Integer)
+                .ok_or_else(|| format!("`{item}` is not an item of enumeration {} (items: {})", e.name, e.item_list()))
+        }
+        (VarType::Enumeration, Toml::Integer(i)) => {
+            let e = md.enum_type(v).expect("checked when parsing the description");
+            i32::try_from(*i)
+                .ok()
+                .filter(|i| e.item_of(*i).is_some())
+                .map(Value::Integer)
+                .ok_or_else(|| format!("{i} is not a value of enumeration {} (items: {})", e.name, e.item_list()))
+        }
+        (ty, _) => Err(format!("`{}` is a {} variable, the value is a TOML {got}", v.name, ty.name())),
+    }
+}
+
+/// Expands a start-value key (`k`, `q`, `q[2]`, `q[1..3]`) with its value (scalar or array)
+/// to (element name, scalar value) pairs.
+fn expand_start(md: &ModelDescription, key: &str, value: &Toml) -> Result<Vec<(String, Toml)>, String> {
+    let (base, elements) = split_elements(key)?;
+    let names = crate::names::expand_name(base, elements, |n| md.has(n))?;
+    match value {
+        Toml::Array(items) => {
+            if names.len() == 1 && names[0] == key {
+                return Err(format!("`{key}` is a scalar; give one value, not an array"));
+            }
+            if items.len() != names.len() {
+                return Err(format!(
+                    "`{key}` has {} elements ({}..{}), the array has {} values",
+                    names.len(),
+                    names[0],
+                    names[names.len() - 1],
+                    items.len()
+                ));
+            }
+            Ok(names.into_iter().zip(items.iter().cloned()).collect())
+        }
+        scalar if names.len() == 1 => Ok(vec![(names[0].clone(), scalar.clone())]),
+        _ => Err(format!("`{key}` has {} elements; give an array of {} values", names.len(), names.len())),
+    }
+}
+
+/// Builds the plan of `scenario` with `overrides` (`"instance.variable" = value`, from a
+/// sweep) applied over the instances' start values.
+pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)]) -> Result<Plan> {
+    let mut p = Problems::default();
+    let mut warnings = Vec::new();
+    let file = scenario.path.display().to_string();
+
+    // --- time grid
+    let (start, stop, step) = (scenario.start, scenario.stop, scenario.step);
+    let mut steps = 0;
+    if !(step > 0.0 && step.is_finite()) {
+        p.push(format!("{file}: `step` = {step} must be a positive number"));
+    } else if !(stop > start) {
+        p.push(format!("{file}: `stop` = {stop} must be after `start` = {start}"));
+    } else {
+        let n = ((stop - start) / step).round();
+        if (start + n * step - stop).abs() > 1e-9 * step.max(stop.abs()) {
+            p.push(format!("{file}: `stop` - `start` = {} is not a whole number of steps of {step}", stop - start));
+        }
+        steps = n as u64;
+    }
+
+    // --- instances
+    let mut names = HashSet::new();
+    let mut instances = Vec::new();
+    for (i, (spec, fmu)) in scenario.instances.iter().zip(fmus).enumerate() {
+        let key = format!("instances[{}] (`{}`)", i + 1, spec.name);
+        if spec.name.is_empty() || spec.name.contains('.') {
+            p.push(format!("{key}: an instance name must be non-empty and contain no `.`"));
+        }
+        if !names.insert(spec.name.clone()) {
+            p.push(format!("{key}: the instance name `{}` is used twice", spec.name));
+        }
+        let md = &fmu.description;
+        if let Some(s) = md.default_experiment.step {
+            if (s - step).abs() > 1e-12 * s.abs() {
+                if md.can_handle_variable_step {
+                    warnings.push(format!(
+                        "{key}: `step` = {step} differs from the FMU's DefaultExperiment stepSize = {s} \
+                         (allowed: it can handle variable communication step sizes)"
+                    ));
+                } else {
+                    p.push(format!(
+                        "{key}: `step` = {step} differs from the FMU's DefaultExperiment stepSize = {s}, and the FMU \
+                         cannot handle variable communication step sizes"
+                    ));
+                }
+            }
+        }
+        instances.push(PlannedInstance {
+            name: spec.name.clone(),
+            fmu: fmu.clone(),
+            starts: Vec::new(),
+            reads: IoSet::default(),
+            writes: IoSet::default(),
+        });
+    }
+    if instances.is_empty() {
+        p.push(format!("{file}: no [[instances]]"));
+    }
+
+    // --- start values (scenario, then sweep overrides)
+    let mut given_start: HashSet<(usize, u32)> = HashSet::new();
+    let mut apply_start = |instances: &mut Vec<PlannedInstance>, p: &mut Problems, i: usize, key: &str, value: &Toml, what: &str| {
+        let fmu = instances[i].fmu.clone();
+        let md = &fmu.description;
+        let pairs = match expand_start(md, key, value) {
+            Ok(x) => x,
+            Err(e) => return p.push(format!("{what}: {e}")),
+        };
+        for (name, v) in pairs {
+            let var = md.variable(&name).expect("expanded names exist");
+            if let Err(why) = ModelDescription::settable_start(var) {
+                p.push(format!("{what}: `{name}` cannot be given a start value: {why}"));
+                continue;
+            }
+            match typed_value(md, var, &v) {
+                Ok(value) => {
+                    given_start.insert((i, var.vr));
+                    let starts = &mut instances[i].starts;
+                    match starts.iter_mut().find(|s| s.vr == var.vr) {
+                        Some(s) => s.value = value,
+                        None => starts.push(StartValue { name, vr: var.vr, value }),
+                    }
+                }
+                Err(e) => p.push(format!("{what}: {e}")),
+            }
+        }
+    };
+    for (i, spec) in scenario.instances.iter().enumerate() {
+        if i >= instances.len() {
+            break;
+        }
+        for (key, value) in flatten(&spec.start) {
+            let what = format!("instances[{}] (`{}`).start.\"{key}\"", i + 1, spec.name);
+            apply_start(&mut instances, &mut p, i, &key, &value, &what);
+        }
+    }
+    for (key, value) in overrides {
+        let what = format!("sweep.\"{key}\"");
+        match VarRef::parse(key) {
+            Err(e) => p.push(format!("{what}: {e}")),
+            Ok(r) => match find_instance(&instances, &r.instance) {
+                None => p.push(format!("{what}: no instance `{}`", r.instance)),
+                Some(i) => {
+                    let local = key.split_once('.').map(|x| x.1).unwrap_or_default().to_string();
+                    apply_start(&mut instances, &mut p, i, &local, value, &what);
+                }
+            },
+        }
+    }
+
+
+    // --- connections
+    let mut driven: HashMap<(usize, u32), String> = HashMap::new();
+    let mut links = Vec::new();
+    for (c, conn) in scenario.connections.iter().enumerate() {
+        let what = format!("connections[{}] ({}) `{}`", c + 1, scenario.at(conn), conn.get_ref().trim());
+        let (from, to) = match parse_connection(conn.get_ref()) {
+            Ok(x) => x,
+            Err(e) => {
+                p.push(format!("{what}: {e}"));
+                continue;
+            }
+        };
+        let (a, b) = match (resolve(&instances, &from), resolve(&instances, &to)) {
+            (Ok(a), Ok(b)) => (a, b),
+            (ra, rb) => {
+                for e in [ra.err(), rb.err()].into_iter().flatten() {
+                    p.push(format!("{what}: {e}"));
+                }
+                continue;
+            }
+        };
+        let ((ia, va), (ib, vb)) = (a, b);
+        if va.len() != vb.len() {
+            p.push(format!("{what}: the two sides have different lengths ({} and {} elements)", va.len(), vb.len()));
+            continue;
+        }
+        let (mda, mdb) = (&instances[ia].fmu.description, &instances[ib].fmu.description);
+        let (mda, mdb) = (mda.clone(), mdb.clone());
+        for (x, y) in va.iter().zip(&vb) {
+            let (xn, yn) = (format!("{}.{}", from.instance, x.name), format!("{}.{}", to.instance, y.name));
+            if x.causality != Causality::Output {
+                p.push(format!("{what}: `{xn}` is an {}, not an output (a connection goes output -> input)", x.causality.name()));
+                continue;
+            }
+            if y.causality != Causality::Input {
+                p.push(format!("{what}: `{yn}` is an {}, not an input (a connection goes output -> input)", y.causality.name()));
+                continue;
+            }
+            if x.ty != y.ty {
+                p.push(format!("{what}: type mismatch: `{xn}` is {}, `{yn}` is {}", x.ty.name(), y.ty.name()));
+                continue;
+            }
+            let Some(kind) = Kind::of(x.ty) else {
+                p.push(format!("{what}: String variables cannot be connected (`{xn}`)"));
+                continue;
+            };
+            if x.ty == VarType::Enumeration {
+                let (ea, eb) = (mda.enum_type(x).unwrap(), mdb.enum_type(y).unwrap());
+                if ea.items != eb.items {
+                    p.push(format!("{what}: enumeration mismatch: `{xn}` is {} ({}), `{yn}` is {} ({})", ea.name, ea.item_list(), eb.name, eb.item_list()));
+                    continue;
+                }
+            }
+            if let (Some(ua), Some(ub)) = (&x.unit, &y.unit) {
+                if !units_match(&mda, ua, &mdb, ub) {
+                    p.push(format!("{what}: unit mismatch: `{xn}` is in {ua}, `{yn}` is in {ub}"));
+                    continue;
+                }
+            }
+            if let Some(prev) = driven.get(&(ib, y.vr)) {
+                p.push(format!("{what}: the input `{yn}` is driven twice (also by {prev})"));
+                continue;
+            }
+            driven.insert((ib, y.vr), format!("connections[{}]", c + 1));
+            let fi = instances[ia].reads.slot(kind, x.vr, &x.name);
+            let ti = instances[ib].writes.slot(kind, y.vr, &y.name);
+            links.push(Link {
+                from: Slot { instance: ia, kind, index: fi },
+                to: Slot { instance: ib, kind, index: ti },
+                from_name: xn,
+                to_name: yn,
+            });
+        }
+    }
+
+    // --- sources
+    let mut sources = Vec::new();
+    for (s, spec) in scenario.sources.iter().enumerate() {
+        let what = format!("sources[{}] ({})", s + 1, scenario.at(spec));
+        // Resolves `field` = reference to input targets.
+        let mut targets = |field: &str, text: &str, real_only: bool, p: &mut Problems| -> Option<Vec<(usize, Variable)>> {
+            let r = VarRef::parse(text).map_err(|e| p.push(format!("{what}: {field}: {e}"))).ok()?;
+            let (i, vars) = resolve(&instances, &r).map_err(|e| p.push(format!("{what}: {field} = \"{text}\": {e}"))).ok()?;
+            let mut ok = true;
+            for v in &vars {
+                let n = format!("{}.{}", r.instance, v.name);
+                if v.causality != Causality::Input {
+                    p.push(format!("{what}: {field}: `{n}` is an {}; a source drives inputs", v.causality.name()));
+                    ok = false;
+                } else if real_only && v.ty != VarType::Real {
+                    p.push(format!("{what}: {field}: `{n}` is {}; this source produces Real values", v.ty.name()));
+                    ok = false;
+                } else if v.ty == VarType::String {
+                    p.push(format!("{what}: {field}: `{n}` is a String; sources cannot drive strings"));
+                    ok = false;
+                } else if let Some(prev) = driven.get(&(i, v.vr)) {
+                    p.push(format!("{what}: {field}: the input `{n}` is driven twice (also by {prev})"));
+                    ok = false;
+                } else {
+                    driven.insert((i, v.vr), format!("sources[{}]", s + 1));
+                }
+            }
+            ok.then(|| vars.into_iter().map(|v| (i, v)).collect())
+        };
+        let mut all_targets: Vec<(usize, Variable)> = Vec::new();
+        let mut relative_to = Vec::new();
+        let signal = match spec.get_ref() {
+            SourceSpec::MinimumJerk { position, velocity, acceleration, relative_to: rel, waypoints } => {
+                let pos = targets("position", position, true, &mut p);
+                let vel = velocity.as_ref().map(|v| targets("velocity", v, true, &mut p));
+                let acc = acceleration.as_ref().map(|v| targets("acceleration", v, true, &mut p));
+                let Some(pos) = pos else { continue };
+                let n = pos.len();
+                let mut bad = false;
+                for (field, t) in [("velocity", &vel), ("acceleration", &acc)] {
+                    match t {
+                        Some(None) => bad = true,
+                        Some(Some(t)) if t.len() != n => {
+                            p.push(format!("{what}: {field} has {} elements, position has {n}", t.len()));
+                            bad = true;
+                        }
+                        _ => {}
+                    }
+                }
+                let profile = MinimumJerk::new(
+                    waypoints.iter().map(|w| w.t).collect(),
+                    waypoints.iter().map(|w| w.pose.clone()).collect(),
+                );
+                let profile = match profile {
+                    Ok(pr) if pr.dim() != n => {
+                        p.push(format!("{what}: waypoints have {} pose elements, position has {n}", pr.dim()));
+                        continue;
+                    }
+                    Ok(pr) => pr,
+                    Err(e) => {
+                        p.push(format!("{what}: waypoints: {e}"));
+                        continue;
+                    }
+                };
+                if let Some(rel) = rel {
+                    match VarRef::parse(rel).and_then(|r| resolve(&instances, &r)) {
+                        Err(e) => p.push(format!("{what}: relative_to = \"{rel}\": {e}")),
+                        Ok((_, vars)) if vars.len() != n => {
+                            p.push(format!("{what}: relative_to = \"{rel}\" has {} elements, position has {n}", vars.len()))
+                        }
+                        Ok((i, vars)) => {
+                            for v in vars {
+                                if v.ty != VarType::Real {
+                                    p.push(format!("{what}: relative_to: `{}` is not a Real", v.name));
+                                }
+                                relative_to.push((i, v.vr));
+                            }
+                        }
+                    }
+                }
+                if bad {
+                    continue;
+                }
+                all_targets.extend(pos);
+                let (hv, ha) = (matches!(vel, Some(Some(_))), matches!(acc, Some(Some(_))));
+                if let Some(Some(v)) = vel {
+                    all_targets.extend(v);
+                }
+                if let Some(Some(a)) = acc {
+                    all_targets.extend(a);
+                }
+                Signal::MinimumJerk { profile, velocity: hv, acceleration: ha }
+            }
+            SourceSpec::Constant { target, value } => {
+                let Some(t) = targets("target", target, false, &mut p) else { continue };
+                let items: Vec<Toml> = match value {
+                    Toml::Array(a) if a.len() == t.len() => a.clone(),
+                    Toml::Array(a) => {
+                        p.push(format!("{what}: value has {} elements, target has {}", a.len(), t.len()));
+                        continue;
+                    }
+                    v => vec![v.clone(); t.len()],
+                };
+                let mut values = Vec::new();
+                for ((i, v), item) in t.iter().zip(&items) {
+                    match typed_value(&instances[*i].fmu.description, v, item) {
+                        Ok(Value::Real(x)) => values.push(x),
+                        Ok(Value::Integer(k)) => values.push(f64::from(k)),
+                        Ok(Value::Boolean(b)) => values.push(if b { 1.0 } else { 0.0 }),
+                        Ok(Value::String(_)) => unreachable!("strings rejected above"),
+                        Err(e) => p.push(format!("{what}: value: {e}")),
+                    }
+                }
+                all_targets.extend(t);
+                Signal::Constant(values)
+            }
+            SourceSpec::Table { target, time, values, interpolation } => {
+                let Some(t) = targets("target", target, true, &mut p) else { continue };
+                if time.is_empty() || time.len() != values.len() {
+                    p.push(format!("{what}: `time` and `values` need the same, non-zero number of entries ({} and {})", time.len(), values.len()));
+                    continue;
+                }
+                if let Some(k) = time.windows(2).position(|w| !(w[1] > w[0])) {
+                    p.push(format!("{what}: `time` must increase ({} then {})", time[k], time[k + 1]));
+                    continue;
+                }
+                let mut rows = Vec::new();
+                for (k, v) in values.iter().enumerate() {
+                    let row: Option<Vec<f64>> = match v {
+                        Toml::Array(a) => a.iter().map(|x| x.as_float().or(x.as_integer().map(|i| i as f64))).collect(),
+                        x => x.as_float().or(x.as_integer().map(|i| i as f64)).map(|x| vec![x]),
+                    };
+                    match row {
+                        Some(r) if r.len() == t.len() => rows.push(r),
+                        Some(r) => p.push(format!("{what}: values[{}] has {} numbers, target has {} elements", k + 1, r.len(), t.len())),
+                        None => p.push(format!("{what}: values[{}] is not a number or an array of numbers", k + 1)),
+                    }
+                }
+                if rows.len() != values.len() {
+                    continue;
+                }
+                all_targets.extend(t);
+                Signal::Table(TableSignal { time: time.clone(), rows, interpolation: *interpolation })
+            }
+        };
+        let mut slots = Vec::new();
+        let mut target_names = Vec::new();
+        for (i, v) in &all_targets {
+            let kind = Kind::of(v.ty).expect("strings rejected");
+            let index = instances[*i].writes.slot(kind, v.vr, &v.name);
+            slots.push(Slot { instance: *i, kind, index });
+            target_names.push(format!("{}.{}", instances[*i].name, v.name));
+        }
+        sources.push(PlannedSource { signal, targets: slots, target_names, relative_to });
+    }
+
+    // --- inputs left undriven: a warning (the FMU's start value or the scenario's is used)
+    for (i, inst) in instances.iter().enumerate() {
+        let free: Vec<&str> = inst
+            .fmu
+            .description
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .filter(|v| !driven.contains_key(&(i, v.vr)) && !given_start.contains(&(i, v.vr)))
+            .map(|v| v.name.as_str())
+            .collect();
+        if !free.is_empty() {
+            warnings.push(format!(
+                "instance `{}`: {} input(s) driven by no connection or source and given no start value keep the FMU's start value: {}",
+                inst.name,
+                free.len(),
+                free.join(", ")
+            ));
+        }
+    }
+
+    // --- recorded columns
+    let mut columns: Vec<Column> = Vec::new();
+    let mut seen = HashSet::new();
+    let mut add = |columns: &mut Vec<Column>, name: String, side: Side, slot: Slot| {
+        if seen.insert(name.clone()) {
+            columns.push(Column { name, side, slot });
+        }
+    };
+    match &scenario.record {
+        None => {
+            for l in &links {
+                add(&mut columns, l.from_name.clone(), Side::Read, l.from);
+                add(&mut columns, l.to_name.clone(), Side::Write, l.to);
+            }
+        }
+        Some(list) => {
+            for (k, item) in list.iter().enumerate() {
+                let what = format!("record[{}] ({}) `{}`", k + 1, scenario.at(item), item.get_ref());
+                let (i, vars) = match VarRef::parse(item.get_ref()).and_then(|r| resolve(&instances, &r)) {
+                    Ok(x) => x,
+                    Err(e) => {
+                        p.push(format!("{what}: {e}"));
+                        continue;
+                    }
+                };
+                for v in vars {
+                    let Some(kind) = Kind::of(v.ty) else {
+                        p.push(format!("{what}: String variables cannot be recorded (`{}`)", v.name));
+                        continue;
+                    };
+                    let name = format!("{}.{}", instances[i].name, v.name);
+                    let written = instances[i].writes.list(kind).iter().position(|(vr, _)| *vr == v.vr);
+                    match written {
+                        Some(index) => add(&mut columns, name, Side::Write, Slot { instance: i, kind, index }),
+                        None => {
+                            let index = instances[i].reads.slot(kind, v.vr, &v.name);
+                            add(&mut columns, name, Side::Read, Slot { instance: i, kind, index });
+                        }
+                    }
+                }
+            }
+        }
+    }
+    for s in &sources {
+        for (name, slot) in s.target_names.iter().zip(&s.targets) {
+            add(&mut columns, name.clone(), Side::Write, *slot);
+        }
+    }
+
+    // --- probes for the metrics
+    let mut probes = Vec::new();
+    for (i, name) in crate::metrics::probes(&instances) {
+        let fmu = instances[i].fmu.clone();
+        let v = fmu.description.variable(&name).expect("probes exist");
+        if let Some(kind) = Kind::of(v.ty) {
+            let index = instances[i].reads.slot(kind, v.vr, &v.name);
+            probes.push((format!("{}.{}", instances[i].name, name), Slot { instance: i, kind, index }));
+        }
+    }
+
+    if !p.0.is_empty() {
+        let n = p.0.len();
+        bail!("{file}: {n} problem(s):\n  - {}", p.0.join("\n  - "));
+    }
+    Ok(Plan {
+        start,
+        stop,
+        step,
+        steps,
+        tolerance: scenario.tolerance,
+        output: scenario.output.clone(),
+        instances,
+        links,
+        sources,
+        columns,
+        probes,
+        warnings,
+    })
+}

@@ -1,0 +1,143 @@
+//! One run: instantiate the slaves, write run.json, co-simulate into results.csv, write
+//! metrics.json. A run that stops on an FMU failure keeps the rows written so far.
+
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use serde_json::{Map, Value as Json, json};
+
+use crate::master;
+use crate::metrics::{self, Timing};
+use crate::plan::Plan;
+use crate::recorder::Recorder;
+use crate::slave::{FmiSlave, Slave};
+
+/// How the slaves are driven.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Mode {
+    /// Through the FMI 2.0 C ABI (the `fmi` crate).
+    Fmi,
+    /// The Rust models linked into `cosim`, through their variable tables.
+    Native,
+}
+
+/// run.json: the fully resolved run.
+pub fn run_json(plan: &Plan) -> Json {
+    let instances: Vec<Json> = plan
+        .instances
+        .iter()
+        .map(|i| {
+            let starts: Map<String, Json> = i.starts.iter().map(|s| (s.name.clone(), s.value.to_json())).collect();
+            json!({
+                "name": i.name,
+                "fmu": i.fmu.path.display().to_string(),
+                "guid": i.fmu.description.guid,
+                "start_values": starts,
+            })
+        })
+        .collect();
+    let connections: Vec<Json> = plan.links.iter().map(|l| json!([l.from_name, l.to_name])).collect();
+    let sources: Vec<&String> = plan.sources.iter().flat_map(|s| &s.target_names).collect();
+    json!({
+        "start": plan.start,
+        "stop": plan.stop,
+        "step": plan.step,
+        "instances": instances,
+        "connections": connections,
+        "sources": sources,
+    })
+}
+
+fn write_json(path: &Path, value: &Json) -> Result<()> {
+    let text = serde_json::to_string_pretty(value).expect("JSON values serialize");
+    std::fs::write(path, text + "\n").with_context(|| format!("cannot write {}", path.display()))
+}
+
+type Key = (usize, String, Mode);
+
+thread_local! {
+    /// Instances kept by this thread between batch runs (re-used after fmi2Reset).
+    static POOL: RefCell<HashMap<Key, Box<dyn Slave>>> = RefCell::new(HashMap::new());
+}
+
+/// Drops this thread's kept instances.
+pub fn clear_pool() {
+    POOL.with(|p| p.borrow_mut().clear());
+}
+
+fn key(plan: &Plan, i: usize, mode: Mode) -> Key {
+    (std::sync::Arc::as_ptr(&plan.instances[i].fmu) as usize, plan.instances[i].name.clone(), mode)
+}
+
+/// Creates the slaves of `plan`; with `reuse`, takes instances kept by this thread and resets
+/// them (fmi2Reset) instead of instantiating anew.
+pub fn instantiate(plan: &Plan, mode: Mode, reuse: bool) -> Result<Vec<Box<dyn Slave>>> {
+    let mut slaves = Vec::new();
+    for (i, inst) in plan.instances.iter().enumerate() {
+        if reuse {
+            let kept = POOL.with(|p| p.borrow_mut().remove(&key(plan, i, mode)));
+            if let Some(mut s) = kept {
+                if s.reset().is_ok() {
+                    slaves.push(s);
+                    continue;
+                }
+            }
+        }
+        let s: Box<dyn Slave> = match mode {
+            Mode::Fmi => Box::new(FmiSlave::instantiate(&inst.fmu, &inst.name)?),
+            Mode::Native => crate::native::instantiate(&inst.fmu, &inst.name)?,
+        };
+        slaves.push(s);
+    }
+    Ok(slaves)
+}
+
+fn keep(plan: &Plan, mode: Mode, slaves: Vec<Box<dyn Slave>>) {
+    POOL.with(|p| {
+        let mut p = p.borrow_mut();
+        for (i, s) in slaves.into_iter().enumerate() {
+            p.insert(key(plan, i, mode), s);
+        }
+    });
+}
+
+/// The outcome of [`execute`]: metrics.json, and the error if the run stopped early.
+pub struct RunReport {
+    pub metrics: Json,
+    pub error: Option<anyhow::Error>,
+}
+
+/// Runs `plan` into `out` (created if needed).
+pub fn execute(plan: &Plan, mode: Mode, out: &Path, reuse: bool) -> Result<RunReport> {
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    write_json(&out.join("run.json"), &run_json(plan))?;
+    crate::fmu_log::install();
+    crate::fmu_log::clear();
+    let wall = Instant::now();
+    let mut slaves = instantiate(plan, mode, reuse)?;
+    let names: Vec<String> = plan.columns.iter().map(|c| c.name.clone()).collect();
+    let mut recorder = Recorder::create(&out.join(&plan.output), &names)?;
+    let result = master::simulate(plan, &mut slaves, &mut recorder);
+    recorder.flush()?;
+    drop(recorder);
+    let (outcome, error) = match result {
+        Ok(o) => (o, None),
+        Err(stopped) => (stopped.outcome, Some(stopped.error)),
+    };
+    if error.is_none() && reuse {
+        keep(plan, mode, slaves);
+    } else {
+        drop(slaves);
+    }
+    let timing = Timing { wall_time: wall.elapsed().as_secs_f64(), loop_time: outcome.loop_seconds };
+    let mut m = metrics::compute(plan, &outcome.probes, timing, error.is_none());
+    m["rows"] = json!(outcome.rows);
+    if let Some(e) = &error {
+        m["error"] = json!(format!("{e:#}"));
+    }
+    write_json(&out.join("metrics.json"), &m)?;
+    Ok(RunReport { metrics: m, error })
+}

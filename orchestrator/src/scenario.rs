@@ -1,0 +1,216 @@
+//! The scenario file (TOML): what to co-simulate. The schema is documented in the crate's
+//! README.md ("Scenario files"); this module only reads it (serde) and keeps the source text
+//! so that errors can name lines.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use serde::Deserialize;
+use toml::Spanned;
+
+/// A scenario as written (names not yet resolved against the FMUs).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Free text, copied nowhere; for the reader of the file.
+    #[serde(default)]
+    pub description: String,
+    /// Start time (s).
+    #[serde(default)]
+    pub start: f64,
+    /// Stop time (s); (stop - start) must be a whole number of steps.
+    pub stop: f64,
+    /// Fixed communication step (s).
+    pub step: f64,
+    /// `tolerance` of fmi2SetupExperiment (omitted when absent).
+    #[serde(default)]
+    pub tolerance: Option<f64>,
+    /// File name of the results inside the output directory.
+    #[serde(default = "default_output")]
+    pub output: String,
+    pub instances: Vec<InstanceSpec>,
+    #[serde(default)]
+    pub connections: Vec<Spanned<String>>,
+    #[serde(default)]
+    pub sources: Vec<Spanned<SourceSpec>>,
+    /// Recorded variables (default: every connected variable and every source-driven input).
+    /// Source-driven inputs are always recorded.
+    #[serde(default)]
+    pub record: Option<Vec<Spanned<String>>>,
+    /// `"instance.variable" = [v1, v2, ...]`: the Cartesian product is the batch.
+    #[serde(default)]
+    pub sweep: Option<toml::Table>,
+    /// Where the file was read from, and its text (for line numbers).
+    #[serde(skip)]
+    pub path: PathBuf,
+    #[serde(skip)]
+    pub text: String,
+}
+
+fn default_output() -> String {
+    "results.csv".into()
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InstanceSpec {
+    pub name: String,
+    /// Path of the .fmu, relative to the scenario file.
+    pub fmu: String,
+    /// Start values by variable name (nested tables are flattened with dots, so
+    /// `switch.init = "exact"` and `"switch.init" = "exact"` are the same).
+    #[serde(default)]
+    pub start: toml::Table,
+}
+
+/// A signal source for inputs that no FMU drives.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SourceSpec {
+    /// Quintic minimum-jerk segments between waypoints (zero velocity and acceleration at each
+    /// waypoint), producing position and optionally velocity and acceleration.
+    MinimumJerk {
+        position: String,
+        #[serde(default)]
+        velocity: Option<String>,
+        #[serde(default)]
+        acceleration: Option<String>,
+        /// Waypoints are offsets from the value of this output read right after
+        /// initialization (the t0 exchange); absent: absolute.
+        #[serde(default)]
+        relative_to: Option<String>,
+        waypoints: Vec<Waypoint>,
+    },
+    /// A constant value (scalar for every element, or one value per element).
+    Constant { target: String, value: toml::Value },
+    /// Piecewise-linear (`linear`) or zero-order-hold (`hold`) table over time; held
+    /// constant before the first and after the last time.
+    Table {
+        target: String,
+        time: Vec<f64>,
+        /// One value per time: a number (one target element) or an array (one per element).
+        values: Vec<toml::Value>,
+        #[serde(default)]
+        interpolation: Interpolation,
+    },
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Interpolation {
+    #[default]
+    Linear,
+    Hold,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Waypoint {
+    pub t: f64,
+    pub pose: Vec<f64>,
+}
+
+impl Scenario {
+    pub fn from_str(text: &str, path: &Path) -> Result<Scenario> {
+        let mut s: Scenario = toml::from_str(text).map_err(|e| anyhow::anyhow!("{e}"))
+            .with_context(|| format!("{}: not a valid scenario", path.display()))?;
+        s.path = path.to_path_buf();
+        s.text = text.to_string();
+        Ok(s)
+    }
+
+    pub fn load(path: &Path) -> Result<Scenario> {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read scenario {}", path.display()))?;
+        Scenario::from_str(&text, path)
+    }
+
+    /// The directory FMU paths are relative to.
+    pub fn base_dir(&self) -> PathBuf {
+        self.path.parent().map(Path::to_path_buf).unwrap_or_default()
+    }
+
+    /// `line N` of a byte offset.
+    pub fn line(&self, offset: usize) -> usize {
+        self.text[..offset.min(self.text.len())].matches('\n').count() + 1
+    }
+
+    /// `file:line` of a span, for error messages.
+    pub fn at<T>(&self, s: &Spanned<T>) -> String {
+        format!("{}:{}", self.path.display(), self.line(s.span().start))
+    }
+}
+
+/// Flattens nested tables with dotted keys: `{switch = {init = "x"}}` -> `"switch.init" = "x"`.
+pub fn flatten(table: &toml::Table) -> Vec<(String, toml::Value)> {
+    let mut out = Vec::new();
+    fn walk(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
+        for (k, v) in t {
+            let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+            match v {
+                toml::Value::Table(inner) => walk(&key, inner, out),
+                other => out.push((key, other.clone())),
+            }
+        }
+    }
+    walk("", table, &mut out);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TEXT: &str = r#"
+start = 0
+stop = 1.0
+step = 0.001
+connections = []
+
+[[instances]]
+name = "a"
+fmu = "A.fmu"
+start = { k = 2, mode = "euler", switch.init = "exact", "q[2]" = 1.5, v = [1, 2, 3] }
+
+[[instances]]
+name = "b"
+fmu = "../B.fmu"
+
+[[sources]]
+type = "minimum_jerk"
+position = "a.x0[1..6]"
+relative_to = "b.x[1..6]"
+waypoints = [ { t = 0, pose = [0, 0, 0, 0, 0, 0] }, { t = 1, pose = [0, 0, -0.1, 0, 0, 0] } ]
+
+[[sources]]
+type = "table"
+target = "a.u"
+time = [0, 1]
+values = [0, 1]
+interpolation = "hold"
+
+[sweep]
+"a.k" = [1, 2]
+"#;
+
+    #[test]
+    fn parses_and_flattens() {
+        let s = Scenario::from_str(TEXT, Path::new("/x/s.toml")).unwrap();
+        assert_eq!(s.instances.len(), 2);
+        assert_eq!(s.output, "results.csv");
+        let keys: Vec<String> = flatten(&s.instances[0].start).into_iter().map(|(k, _)| k).collect();
+        assert_eq!(keys, ["k", "mode", "switch.init", "q[2]", "v"]);
+        assert!(matches!(s.sources[0].get_ref(), SourceSpec::MinimumJerk { .. }));
+        assert_eq!(s.line(s.sources[1].span().start), 22);
+        assert_eq!(s.base_dir(), PathBuf::from("/x"));
+    }
+
+    #[test]
+    fn toml_errors_name_the_line() {
+        let e = Scenario::from_str("stop = 1\nstep = 0.1\nstart = [\n", Path::new("s.toml")).unwrap_err();
+        let msg = format!("{e:#}");
+        assert!(msg.contains("line 3") || msg.contains("3 |"), "{msg}");
+        let e = Scenario::from_str("stop = 1\nstep = 0.1\nbogus = 1\ninstances = []\n", Path::new("s.toml")).unwrap_err();
+        let msg = format!("{e:#}");
+        assert!(msg.contains("bogus") && msg.contains("line 3"), "{msg}");
+    }
+}
