@@ -47,6 +47,16 @@ def test_fmutool_check_reports_no_problem(fmu):
     assert "No semantic error" in out, out
 
 
+def test_archive_layout(fmu):
+    import zipfile
+    with zipfile.ZipFile(fmu) as z:
+        names = set(z.namelist())
+        html = z.read("documentation/index.html").decode()
+    assert names == {"modelDescription.xml", "binaries/linux64/FirstOrder.so", "documentation/index.html"}
+    for name in ["u", "y", "e[1]", "e[2]", "T", "k", "method", "label"]:
+        assert f"<code>{name}</code>" in html, name
+
+
 def test_model_description(fmu):
     md = read_model_description(str(fmu), validate=True)
     assert md.fmiVersion == "2.0"

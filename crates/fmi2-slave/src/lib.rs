@@ -35,6 +35,21 @@
 //! let xml = fmi2_slave::model_description::<Gain>().unwrap();
 //! assert!(xml.contains(r#"<Unknown index="2" dependencies=""/>"#));
 //! ```
+//!
+//! # Adding an FMU crate
+//!
+//! 1. A `cdylib` crate (`[lib] crate-type = ["cdylib", "rlib"]` if other crates use the
+//!    model natively) whose library is named after `MODEL_IDENTIFIER`, with the model, its
+//!    table and `fmi2_slave::export_fmu!(Model);` (behind a cargo feature if the rlib must not
+//!    carry the C symbols).
+//! 2. One line in `FMUS` of `xtask/src/fmu.rs`; `cargo xtask fmu --bless` writes
+//!    `modelDescription/<Id>.xml`, `cargo xtask fmu` then fails whenever it is out of date.
+//! 3. One test in the crate, so `cargo test` catches the drift too:
+//!    `fmi2_slave::golden::assert_model_description::<Model>(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/<Id>.xml"));`
+//!
+//! Vectors: `t.reals(vr0, "q", 7, |m: &mut M, i| &mut m.q[i])` declares `q[1]`..`q[7]` with
+//! value references `vr0..vr0+7`; enumerations: [`fmi_enum!`] for an enum declared here,
+//! [`fmi_enum_codec!`] + `Table::enumeration_via` for an enum of an FMI-free library.
 
 pub mod abi;
 mod codec;
