@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PandaEnvironment"
-  guid="{efee91f8-17f1-8520-af19-faa9b323cf94}"
+  guid="{a643d9a2-643d-8974-aef2-b6747c767450}"
   description="Franka Emika Panda (Gaz et al. 2019 dynamics and friction, Franka Hand) or a point mass, against a variable-stiffness surface with a force sensor"
   author="hybrid-fmi contributors"
   version="0.1.0"
@@ -27,6 +27,9 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
     </Unit>
@@ -36,20 +39,26 @@
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
     <Unit name="1">
       <BaseUnit/>
-    </Unit>
-    <Unit name="N/m">
-      <BaseUnit kg="1" s="-2"/>
-    </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="Hz">
       <BaseUnit s="-1"/>
@@ -112,28 +121,28 @@
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="F_ctrl[1]" valueReference="11" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass) [N, N.m]" causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="F_ctrl[1]" valueReference="11" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="F_ctrl[2]" valueReference="12" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass) [N, N.m]" causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="F_ctrl[2]" valueReference="12" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="F_ctrl[3]" valueReference="13" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass) [N, N.m]" causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="F_ctrl[3]" valueReference="13" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="F_ctrl[4]" valueReference="14" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass) [N, N.m]" causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="F_ctrl[4]" valueReference="14" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="F_ctrl[5]" valueReference="15" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass) [N, N.m]" causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="F_ctrl[5]" valueReference="15" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="F_ctrl[6]" valueReference="16" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass) [N, N.m]" causality="input" variability="continuous">
-      <Real start="0.0"/>
+    <ScalarVariable name="F_ctrl[6]" valueReference="16" description="force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="q[1]" valueReference="101" description="joint positions" causality="output" variability="continuous">
@@ -192,124 +201,124 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="x[1]" valueReference="121" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll) [m, rad]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="x[1]" valueReference="121" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="x[2]" valueReference="122" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll) [m, rad]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="x[2]" valueReference="122" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="x[3]" valueReference="123" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll) [m, rad]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="x[3]" valueReference="123" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="x[4]" valueReference="124" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll) [m, rad]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="x[4]" valueReference="124" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll)" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="x[5]" valueReference="125" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll) [m, rad]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="x[5]" valueReference="125" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll)" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="x[6]" valueReference="126" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll) [m, rad]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="x[6]" valueReference="126" description="TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll)" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="dx[1]" valueReference="131" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame [m/s, rad/s]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="dx[1]" valueReference="131" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="dx[2]" valueReference="132" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame [m/s, rad/s]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="dx[2]" valueReference="132" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="dx[3]" valueReference="133" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame [m/s, rad/s]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="dx[3]" valueReference="133" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="dx[4]" valueReference="134" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame [m/s, rad/s]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="dx[4]" valueReference="134" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="dx[5]" valueReference="135" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame [m/s, rad/s]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="dx[5]" valueReference="135" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="dx[6]" valueReference="136" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame [m/s, rad/s]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="dx[6]" valueReference="136" description="TCP twist [vx, vy, vz, wx, wy, wz], base frame" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="Mx[1]" valueReference="141" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode [kg, kg.m2]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="Mx[1]" valueReference="141" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode" causality="output" variability="continuous">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="Mx[2]" valueReference="142" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode [kg, kg.m2]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="Mx[2]" valueReference="142" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode" causality="output" variability="continuous">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="Mx[3]" valueReference="143" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode [kg, kg.m2]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="Mx[3]" valueReference="143" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode" causality="output" variability="continuous">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="Mx[4]" valueReference="144" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode [kg, kg.m2]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="Mx[4]" valueReference="144" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode" causality="output" variability="continuous">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="Mx[5]" valueReference="145" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode [kg, kg.m2]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="Mx[5]" valueReference="145" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode" causality="output" variability="continuous">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="Mx[6]" valueReference="146" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode [kg, kg.m2]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="Mx[6]" valueReference="146" description="diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode" causality="output" variability="continuous">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- 46 -->
-    <ScalarVariable name="F_ext[1]" valueReference="151" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor [N, N.m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="F_ext[1]" valueReference="151" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="F_ext[2]" valueReference="152" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor [N, N.m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="F_ext[2]" valueReference="152" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 48 -->
-    <ScalarVariable name="F_ext[3]" valueReference="153" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor [N, N.m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="F_ext[3]" valueReference="153" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="F_ext[4]" valueReference="154" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor [N, N.m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="F_ext[4]" valueReference="154" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="F_ext[5]" valueReference="155" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor [N, N.m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="F_ext[5]" valueReference="155" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="F_ext[6]" valueReference="156" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor [N, N.m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="F_ext[6]" valueReference="156" description="contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 52 -->
-    <ScalarVariable name="K_env[1]" valueReference="161" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs [N/m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="K_env[1]" valueReference="161" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs" causality="output" variability="continuous">
+      <Real unit="N/m"/>
     </ScalarVariable>
     <!-- 53 -->
-    <ScalarVariable name="K_env[2]" valueReference="162" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs [N/m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="K_env[2]" valueReference="162" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs" causality="output" variability="continuous">
+      <Real unit="N/m"/>
     </ScalarVariable>
     <!-- 54 -->
-    <ScalarVariable name="K_env[3]" valueReference="163" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs [N/m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="K_env[3]" valueReference="163" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs" causality="output" variability="continuous">
+      <Real unit="N/m"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="K_env[4]" valueReference="164" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs [N/m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="K_env[4]" valueReference="164" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs" causality="output" variability="continuous">
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="K_env[5]" valueReference="165" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs [N/m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="K_env[5]" valueReference="165" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs" causality="output" variability="continuous">
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="K_env[6]" valueReference="166" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs [N/m]" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="K_env[6]" valueReference="166" description="true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs" causality="output" variability="continuous">
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <!-- 58 -->
     <ScalarVariable name="contact" valueReference="171" description="the TCP touches the surface and the surface pushes" causality="output" variability="discrete">

@@ -32,7 +32,12 @@ pub const FMUS: &[Fmu] = &[
         golden: "crates/fmi2-slave/tests/golden/FirstOrder.xml",
         features: &[],
     },
-    // Fmu { package: "hybrid-controller", example: None, golden: "modelDescription/HybridController.xml", features: &["hybrid-controller/export"] },
+    Fmu {
+        package: "hybrid-controller",
+        example: None,
+        golden: "modelDescription/HybridController.xml",
+        features: &["hybrid-controller/export"],
+    },
     Fmu {
         package: "panda-environment",
         example: None,

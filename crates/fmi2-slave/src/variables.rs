@@ -144,6 +144,22 @@ pub mod units {
     pub const N_M_PER_RAD: Unit = Unit::new("N.m/rad").si([1, 2, -2, 0, 0, 0, 0, -1]);
     pub const N_M_S_PER_RAD: Unit = Unit::new("N.m.s/rad").si([1, 2, -1, 0, 0, 0, 0, -1]);
     pub const KG_M2: Unit = Unit::new("kg.m2").si([1, 2, 0, 0, 0, 0, 0, 0]);
+
+    /// Per-element units of 6-vectors `[linear x, y, z; angular x, y, z]` (rigid-body
+    /// mechanics), for [`Vars::units`](super::Vars::units).
+    pub mod six_dof {
+        use super::*;
+        pub const POSE: [&Unit; 6] = [&M, &M, &M, &RAD, &RAD, &RAD];
+        pub const TWIST: [&Unit; 6] = [&M_PER_S, &M_PER_S, &M_PER_S, &RAD_PER_S, &RAD_PER_S, &RAD_PER_S];
+        pub const ACCEL: [&Unit; 6] = [&M_PER_S2, &M_PER_S2, &M_PER_S2, &RAD_PER_S2, &RAD_PER_S2, &RAD_PER_S2];
+        pub const WRENCH: [&Unit; 6] = [&N, &N, &N, &N_M, &N_M, &N_M];
+        pub const WRENCH_RATE: [&Unit; 6] = [&N_PER_S, &N_PER_S, &N_PER_S, &N_M_PER_S, &N_M_PER_S, &N_M_PER_S];
+        pub const STIFFNESS: [&Unit; 6] =
+            [&N_PER_M, &N_PER_M, &N_PER_M, &N_M_PER_RAD, &N_M_PER_RAD, &N_M_PER_RAD];
+        pub const DAMPING: [&Unit; 6] =
+            [&N_S_PER_M, &N_S_PER_M, &N_S_PER_M, &N_M_S_PER_RAD, &N_M_S_PER_RAD, &N_M_S_PER_RAD];
+        pub const INERTIA: [&Unit; 6] = [&KG, &KG, &KG, &KG_M2, &KG_M2, &KG_M2];
+    }
 }
 
 /// An enumeration type (section 2.2.3, `SimpleType` with `Enumeration`); the items have the
@@ -700,5 +716,15 @@ impl<M> Vars<'_, M> {
     /// Both bounds.
     pub fn range(self, min: f64, max: f64) -> Self {
         self.min(min).max(max)
+    }
+    /// One unit per element of a Real vector, e.g. `[N, N, N, N.m, N.m, N.m]` for a wrench
+    /// (elements beyond the slice keep theirs; ignored for other types).
+    pub fn units(self, units: &[&'static Unit]) -> Self {
+        for v in &mut self.table.vars[self.range.clone()] {
+            if let (Value::Real { unit, .. }, Some(u)) = (&mut v.value, units.get(v.index)) {
+                *unit = Some(*u);
+            }
+        }
+        self
     }
 }

@@ -61,6 +61,7 @@ impl Model for PandaEnvironment {
     };
 
     fn variables() -> Table<Self> {
+        use units::six_dof::*;
         use units::*;
         let mut t = Table::new();
         t.reals(VR_TAU, "tau", 7, |m: &mut Self, i| &mut m.inputs.tau[i])
@@ -73,7 +74,8 @@ impl Model for PandaEnvironment {
             &mut m.inputs.f_ctrl[i]
         })
         .input()
-        .desc("force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass) [N, N.m]");
+        .units(&WRENCH)
+        .desc("force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass)");
 
         t.reals(VR_Q, "q", 7, |m: &mut Self, i| &mut m.outputs.q[i])
             .output()
@@ -85,19 +87,26 @@ impl Model for PandaEnvironment {
             .desc("joint velocities");
         t.reals(VR_X, "x", 6, |m: &mut Self, i| &mut m.outputs.x[i])
             .output()
-            .desc("TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll) [m, rad]");
+            .units(&POSE)
+            .desc(
+                "TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll)",
+            );
         t.reals(VR_DX, "dx", 6, |m: &mut Self, i| &mut m.outputs.dx[i])
             .output()
-            .desc("TCP twist [vx, vy, vz, wx, wy, wz], base frame [m/s, rad/s]");
+            .units(&TWIST)
+            .desc("TCP twist [vx, vy, vz, wx, wy, wz], base frame");
         t.reals(VR_MX, "Mx", 6, |m: &mut Self, i| &mut m.outputs.mx[i])
             .output()
-            .desc("diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode [kg, kg.m2]");
+            .units(&INERTIA)
+            .desc("diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode");
         t.reals(VR_F_EXT, "F_ext", 6, |m: &mut Self, i| &mut m.outputs.f_ext[i])
             .output()
-            .desc("contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor [N, N.m]");
+            .units(&WRENCH)
+            .desc("contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor");
         t.reals(VR_K_ENV, "K_env", 6, |m: &mut Self, i| &mut m.outputs.k_env[i])
             .output()
-            .desc("true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs [N/m]");
+            .units(&STIFFNESS)
+            .desc("true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs");
         t.boolean(VR_CONTACT, "contact", |m: &mut Self, _| {
             &mut m.outputs.contact
         })
