@@ -219,7 +219,7 @@ impl Gains {
 }
 
 /// State of one Cartesian DoF.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Dof {
     clock: Clock,
     /// Admittance virtual state (valid in the admittance phase).
@@ -254,7 +254,7 @@ impl Default for Dof {
     }
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     started: bool,
     time: f64,
@@ -451,7 +451,7 @@ impl Controller {
             ),
         };
 
-        let mut s = self.state.clone();
+        let mut s = self.state; // work on a copy, committed at the end (State is Copy)
         // 3. gains in force
         if s.started && s.gains != Gains::of(p) {
             let alpha = if p.gain_filter_tau > 0.0 {

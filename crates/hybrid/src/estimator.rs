@@ -34,7 +34,7 @@ pub struct EstimatorSettings {
 }
 
 /// Recursive least squares on the contact model of one DoF.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct StiffnessEstimator {
     theta: Vector3<f64>,
     p: Matrix3<f64>,

@@ -41,7 +41,7 @@ pub fn second_order_phi(m: f64, d: f64, k: f64, h: f64) -> [[f64; 2]; 2] {
 }
 
 /// Cached discretisation of one DoF of eq. 1; recomputed only when (m, d, k, h) change.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Zoh2 {
     key: [f64; 4],
     phi: [[f64; 2]; 2],
