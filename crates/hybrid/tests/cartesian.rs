@@ -418,7 +418,7 @@ fn bump_free_tuning() {
     assert!(dx1 < 10.0 * dx0.max(1e-7));
 }
 
-/// Save/restore: a clone and a serde_json round trip continue bit-identically.
+/// Save/restore: a clone, a serde_json and a postcard round trip continue bit-identically.
 #[test]
 fn state_round_trip() {
     let mut c = Controller::new(params_z(0.5, SwitchInit::Iterative)).unwrap();
@@ -430,6 +430,10 @@ fn state_round_trip() {
     }
     let json = serde_json::to_string(&c).unwrap();
     let mut restored: Controller = serde_json::from_str(&json).unwrap();
+    // the binary, non-self-describing format the FMU state uses
+    let bytes = postcard::to_allocvec(&c).unwrap();
+    let mut restored_bin: Controller = postcard::from_bytes(&bytes).unwrap();
+    assert!(restored_bin == c);
     let mut cloned = c.clone();
     assert!(restored == c);
     for k in 120..400 {
@@ -437,7 +441,9 @@ fn state_round_trip() {
         let a = c.tick(&u, DT).unwrap().clone();
         let b = restored.tick(&u, DT).unwrap().clone();
         let d = cloned.tick(&u, DT).unwrap().clone();
+        let e = restored_bin.tick(&u, DT).unwrap().clone();
         assert_eq!(a, b);
+        assert_eq!(a, e);
         assert_eq!(a, d);
         pl.step(a.f_ctrl[Z], DT);
     }
