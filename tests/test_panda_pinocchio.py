@@ -27,6 +27,7 @@ import pinocchio as pin
 import pytest
 
 import panda_params as P
+from pinocchio_panda import build_model, rpy_matrix
 
 ROOT = Path(os.environ.get("HYBRID_ROOT", Path(__file__).resolve().parents[1]))
 TARGET = Path(os.environ.get("HYBRID_TARGET_DIR", ROOT / "target"))
@@ -36,39 +37,6 @@ SEED = 20190731
 TOL = 1e-9
 CARTESIAN_TOL = 1e-13
 LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-
-
-def inertia_matrix(v):
-    xx, xy, xz, yy, yz, zz = v
-    return np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
-
-
-def build_model(hand=True, c1z=0.0):
-    """The Panda in Pinocchio: joint i placed at RotX(alpha) TransX(a) TransZ(d) in joint i-1."""
-    model = pin.Model()
-    parent = 0
-    for i, (a, d, alpha) in enumerate(P.DH):
-        rot = pin.utils.rotate("x", alpha)
-        placement = pin.SE3(rot, rot @ np.array([a, 0.0, d]))
-        jid = model.addJoint(parent, pin.JointModelRZ(), placement, f"panda_joint{i + 1}")
-        com = np.array(P.COM[i])
-        if i == 0:
-            com[2] = c1z
-        model.appendBodyToJoint(jid, pin.Inertia(P.MASS[i], com, inertia_matrix(P.INERTIA[i])), pin.SE3.Identity())
-        parent = jid
-    flange = pin.SE3(np.eye(3), np.array([0.0, 0.0, P.FLANGE_D]))
-    model.addFrame(pin.Frame("flange", parent, flange, pin.FrameType.OP_FRAME))
-    if hand:
-        hand_inertia = pin.Inertia(P.HAND_MASS, np.array(P.HAND_COM), inertia_matrix(P.HAND_INERTIA))
-        model.appendBodyToJoint(parent, hand_inertia, flange)
-        tcp = flange * pin.SE3(pin.utils.rotate("z", P.TCP_ROT_Z), np.zeros(3)) * pin.SE3(
-            np.eye(3), np.array([0.0, 0.0, P.TCP_Z])
-        )
-    else:
-        tcp = flange
-    model.addFrame(pin.Frame("tcp", parent, tcp, pin.FrameType.OP_FRAME))
-    model.gravity = pin.Motion(np.array(P.GRAVITY), np.zeros(3))
-    return model
 
 
 def random_configs(n, seed):
@@ -104,11 +72,6 @@ def run_rust(configs, hand=True):
         check=True,
     )
     return json.loads(out.stdout)["results"]
-
-
-def rpy_matrix(roll, pitch, yaw):
-    """R = Rz(yaw) Ry(pitch) Rx(roll), the INTERFACE.md pose convention."""
-    return pin.utils.rotate("z", yaw) @ pin.utils.rotate("y", pitch) @ pin.utils.rotate("x", roll)
 
 
 def pinocchio_quantities(model, data, c):
