@@ -173,6 +173,7 @@ fn n0_is_pure_admittance() {
             ved += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
         }
     });
+    println!("n = 0: worst relative difference to eqs. 8-9 (RK4) {worst:.2e}");
     assert!(worst < 1e-9, "worst relative difference {worst}");
 }
 
