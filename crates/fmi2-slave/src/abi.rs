@@ -186,7 +186,17 @@ pub fn resource_path(uri: &str) -> Option<PathBuf> {
     Some(PathBuf::from(String::from_utf8(out).ok()?))
 }
 
+/// The GUID of `M`, or why its table is invalid. `export_fmu!` computes it once per process
+/// (a `OnceLock`: a constant of the FMU, like the GUID macro of a C FMU, not mutable state).
+pub fn guid_or_error<M: Model>() -> Result<String, String> {
+    let table = M::variables();
+    crate::xml::validate::<M>(&table)?;
+    Ok(crate::xml::guid_of::<M>(&table))
+}
+
+#[allow(clippy::too_many_arguments)] // the C signature plus the GUID
 pub unsafe fn instantiate<M: Model>(
+    own_guid: &Result<String, String>,
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
@@ -219,11 +229,11 @@ pub unsafe fn instantiate<M: Model>(
                 "fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"
             ));
         }
+        let own_guid = match own_guid {
+            Ok(g) => g.clone(),
+            Err(e) => return fail(format!("invalid variable table: {e}")),
+        };
         let table = M::variables();
-        if let Err(e) = crate::xml::validate::<M>(&table) {
-            return fail(format!("invalid variable table: {e}"));
-        }
-        let own_guid = crate::xml::guid_of::<M>(&table);
         match unsafe { string(guid) } {
             Some(g) if g == own_guid => {}
             Some(g) => {

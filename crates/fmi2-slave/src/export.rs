@@ -106,8 +106,13 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
+                // The GUID is a constant of the FMU: computed once per process.
+                static GUID: ::std::sync::OnceLock<Result<String, String>> =
+                    ::std::sync::OnceLock::new();
+                let own = GUID.get_or_init(abi::guid_or_error::<M>);
                 unsafe {
                     abi::instantiate::<M>(
+                        own,
                         name,
                         ty,
                         guid,

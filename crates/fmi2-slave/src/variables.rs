@@ -150,14 +150,37 @@ pub mod units {
     pub mod six_dof {
         use super::*;
         pub const POSE: [&Unit; 6] = [&M, &M, &M, &RAD, &RAD, &RAD];
-        pub const TWIST: [&Unit; 6] = [&M_PER_S, &M_PER_S, &M_PER_S, &RAD_PER_S, &RAD_PER_S, &RAD_PER_S];
-        pub const ACCEL: [&Unit; 6] = [&M_PER_S2, &M_PER_S2, &M_PER_S2, &RAD_PER_S2, &RAD_PER_S2, &RAD_PER_S2];
+        pub const TWIST: [&Unit; 6] = [
+            &M_PER_S, &M_PER_S, &M_PER_S, &RAD_PER_S, &RAD_PER_S, &RAD_PER_S,
+        ];
+        pub const ACCEL: [&Unit; 6] = [
+            &M_PER_S2,
+            &M_PER_S2,
+            &M_PER_S2,
+            &RAD_PER_S2,
+            &RAD_PER_S2,
+            &RAD_PER_S2,
+        ];
         pub const WRENCH: [&Unit; 6] = [&N, &N, &N, &N_M, &N_M, &N_M];
-        pub const WRENCH_RATE: [&Unit; 6] = [&N_PER_S, &N_PER_S, &N_PER_S, &N_M_PER_S, &N_M_PER_S, &N_M_PER_S];
-        pub const STIFFNESS: [&Unit; 6] =
-            [&N_PER_M, &N_PER_M, &N_PER_M, &N_M_PER_RAD, &N_M_PER_RAD, &N_M_PER_RAD];
-        pub const DAMPING: [&Unit; 6] =
-            [&N_S_PER_M, &N_S_PER_M, &N_S_PER_M, &N_M_S_PER_RAD, &N_M_S_PER_RAD, &N_M_S_PER_RAD];
+        pub const WRENCH_RATE: [&Unit; 6] = [
+            &N_PER_S, &N_PER_S, &N_PER_S, &N_M_PER_S, &N_M_PER_S, &N_M_PER_S,
+        ];
+        pub const STIFFNESS: [&Unit; 6] = [
+            &N_PER_M,
+            &N_PER_M,
+            &N_PER_M,
+            &N_M_PER_RAD,
+            &N_M_PER_RAD,
+            &N_M_PER_RAD,
+        ];
+        pub const DAMPING: [&Unit; 6] = [
+            &N_S_PER_M,
+            &N_S_PER_M,
+            &N_S_PER_M,
+            &N_M_S_PER_RAD,
+            &N_M_S_PER_RAD,
+            &N_M_S_PER_RAD,
+        ];
         pub const INERTIA: [&Unit; 6] = [&KG, &KG, &KG, &KG_M2, &KG_M2, &KG_M2];
     }
 }
