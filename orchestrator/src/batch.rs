@@ -33,7 +33,10 @@ impl std::str::FromStr for Shard {
     fn from_str(s: &str) -> Result<Shard, String> {
         let bad = || format!("`{s}`: expected K/N with 1 <= K <= N, e.g. 3/8");
         let (k, n) = s.split_once('/').ok_or_else(bad)?;
-        let (k, n): (usize, usize) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        let (k, n): (usize, usize) = (
+            k.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
         if k == 0 || n == 0 || k > n {
             return Err(bad());
         }
@@ -64,7 +67,10 @@ pub fn parameters(scenario: &Scenario) -> Result<Vec<(String, Vec<Toml>)>> {
     for (key, value) in flatten(sweep) {
         match value {
             Toml::Array(values) if !values.is_empty() => out.push((key, values)),
-            _ => bail!("{}: sweep.\"{key}\" must be a non-empty array of values", scenario.path.display()),
+            _ => bail!(
+                "{}: sweep.\"{key}\" must be a non-empty array of values",
+                scenario.path.display()
+            ),
         }
     }
     if out.is_empty() {
@@ -85,7 +91,13 @@ pub fn show(v: &Toml) -> String {
 fn sanitize(s: &str) -> String {
     s.chars()
         .filter(|c| !matches!(c, '[' | ']' | '"'))
-        .map(|c| if c.is_ascii_alphanumeric() || "._=+-".contains(c) { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "._=+-".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect()
 }
 
@@ -108,13 +120,21 @@ pub fn runs(params: &[(String, Vec<Toml>)]) -> Vec<RunSpec> {
                 })
                 .collect::<Vec<_>>()
                 .join("_");
-            RunSpec { index, name, values }
+            RunSpec {
+                index,
+                name,
+                values,
+            }
         })
         .collect()
 }
 
 fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() }
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
 }
 
 fn summary_header(params: &[(String, Vec<Toml>)]) -> String {
@@ -122,7 +142,10 @@ fn summary_header(params: &[(String, Vec<Toml>)]) -> String {
     cols.extend(params.iter().map(|(k, _)| k.clone()));
     cols.push("status".into());
     cols.extend(crate::metrics::SUMMARY.iter().map(|s| s.to_string()));
-    cols.iter().map(|c| csv_field(c)).collect::<Vec<_>>().join(",")
+    cols.iter()
+        .map(|c| csv_field(c))
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// Options of `cosim sweep`.
@@ -142,20 +165,30 @@ pub struct SweepReport {
     pub failed: Vec<(usize, String)>,
 }
 
-pub fn sweep(scenario: &Scenario, fmus: &[Arc<Fmu>], out: &Path, opts: &SweepOptions) -> Result<SweepReport> {
+pub fn sweep(
+    scenario: &Scenario,
+    fmus: &[Arc<Fmu>],
+    out: &Path,
+    opts: &SweepOptions,
+) -> Result<SweepReport> {
     let params = parameters(scenario)?;
     let all = runs(&params);
     // Validate every run before starting any (cheap: no FMU is instantiated).
     for r in &all {
-        let p = plan::build(scenario, fmus, &r.values).with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
+        let p = plan::build(scenario, fmus, &r.values)
+            .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
         if r.index == 0 {
             for w in &p.warnings {
                 eprintln!("cosim: warning: {w}");
             }
         }
     }
-    let selected: Vec<&RunSpec> = all.iter().filter(|r| opts.shard.is_none_or(|s| s.contains(r.index))).collect();
-    std::fs::create_dir_all(out.join("runs")).with_context(|| format!("cannot create {}", out.display()))?;
+    let selected: Vec<&RunSpec> = all
+        .iter()
+        .filter(|r| opts.shard.is_none_or(|s| s.contains(r.index)))
+        .collect();
+    std::fs::create_dir_all(out.join("runs"))
+        .with_context(|| format!("cannot create {}", out.display()))?;
 
     let bar = if opts.progress {
         indicatif::ProgressBar::new(selected.len() as u64)
@@ -163,10 +196,15 @@ pub fn sweep(scenario: &Scenario, fmus: &[Arc<Fmu>], out: &Path, opts: &SweepOpt
         indicatif::ProgressBar::hidden()
     };
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta} {msg}")
-            .expect("valid template"),
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta} {msg}",
+        )
+        .expect("valid template"),
     );
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(opts.jobs.max(1)).build().context("cannot start worker threads")?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.jobs.max(1))
+        .build()
+        .context("cannot start worker threads")?;
     let rows: Vec<(usize, String, Option<String>)> = pool.install(|| {
         selected
             .par_iter()
@@ -179,9 +217,17 @@ pub fn sweep(scenario: &Scenario, fmus: &[Arc<Fmu>], out: &Path, opts: &SweepOpt
                 let (status, metrics, error) = match result {
                     Ok(rep) => match rep.error {
                         None => ("ok", crate::metrics::summary_values(&rep.metrics), None),
-                        Some(e) => ("error", crate::metrics::summary_values(&rep.metrics), Some(format!("{e:#}"))),
+                        Some(e) => (
+                            "error",
+                            crate::metrics::summary_values(&rep.metrics),
+                            Some(format!("{e:#}")),
+                        ),
                     },
-                    Err(e) => ("error", vec![String::new(); crate::metrics::SUMMARY.len()], Some(format!("{e:#}"))),
+                    Err(e) => (
+                        "error",
+                        vec![String::new(); crate::metrics::SUMMARY.len()],
+                        Some(format!("{e:#}")),
+                    ),
                 };
                 values.push(status.into());
                 values.extend(metrics);
@@ -209,9 +255,15 @@ pub fn sweep(scenario: &Scenario, fmus: &[Arc<Fmu>], out: &Path, opts: &SweepOpt
         "parameters": params.iter().map(|(k, v)| json!({"name": k, "values": v.iter().map(show).collect::<Vec<_>>()})).collect::<Vec<_>>(),
         "shard": opts.shard.map(|s| format!("{}/{}", s.k, s.n)),
     });
-    std::fs::write(out.join("sweep.json"), serde_json::to_string_pretty(&info).expect("json") + "\n")
-        .context("cannot write sweep.json")?;
-    Ok(SweepReport { runs: selected.len(), failed })
+    std::fs::write(
+        out.join("sweep.json"),
+        serde_json::to_string_pretty(&info).expect("json") + "\n",
+    )
+    .context("cannot write sweep.json")?;
+    Ok(SweepReport {
+        runs: selected.len(),
+        failed,
+    })
 }
 
 /// Joins the summaries of shard directories into `out/summary.csv`, byte for byte the summary
@@ -222,12 +274,19 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<usize> {
     let mut total: Option<u64> = None;
     for d in dirs {
         let path = d.join("summary.csv");
-        let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
         let mut lines = text.lines();
-        let h = lines.next().with_context(|| format!("{} is empty", path.display()))?.to_string();
+        let h = lines
+            .next()
+            .with_context(|| format!("{} is empty", path.display()))?
+            .to_string();
         match &header {
             None => header = Some(h),
-            Some(prev) if *prev != h => bail!("{}: its header differs from the first summary's (another sweep?)", path.display()),
+            Some(prev) if *prev != h => bail!(
+                "{}: its header differs from the first summary's (another sweep?)",
+                path.display()
+            ),
             _ => {}
         }
         for line in lines.filter(|l| !l.is_empty()) {
@@ -235,15 +294,25 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<usize> {
                 .split(',')
                 .next()
                 .and_then(|i| i.parse().ok())
-                .with_context(|| format!("{}: a row does not start with a run index: {line}", path.display()))?;
+                .with_context(|| {
+                    format!(
+                        "{}: a row does not start with a run index: {line}",
+                        path.display()
+                    )
+                })?;
             if rows.insert(index, line.to_string()).is_some() {
                 bail!("run {index} appears in more than one summary (overlapping shards?)");
             }
         }
         if let Ok(info) = std::fs::read_to_string(d.join("sweep.json")) {
-            let runs = serde_json::from_str::<serde_json::Value>(&info).ok().and_then(|v| v["runs"].as_u64());
+            let runs = serde_json::from_str::<serde_json::Value>(&info)
+                .ok()
+                .and_then(|v| v["runs"].as_u64());
             match (total, runs) {
-                (Some(t), Some(r)) if t != r => bail!("{}: sweep.json says {r} runs, another shard says {t}", d.display()),
+                (Some(t), Some(r)) if t != r => bail!(
+                    "{}: sweep.json says {r} runs, another shard says {t}",
+                    d.display()
+                ),
                 (None, r) => total = r,
                 _ => {}
             }
@@ -251,9 +320,16 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<usize> {
     }
     let header = header.context("cosim merge: no directories given")?;
     if let Some(t) = total {
-        let missing: Vec<String> = (0..t as usize).filter(|i| !rows.contains_key(i)).map(|i| i.to_string()).collect();
+        let missing: Vec<String> = (0..t as usize)
+            .filter(|i| !rows.contains_key(i))
+            .map(|i| i.to_string())
+            .collect();
         if !missing.is_empty() {
-            bail!("the shards miss {} run(s): {}", missing.len(), missing.join(", "));
+            bail!(
+                "the shards miss {} run(s): {}",
+                missing.len(),
+                missing.join(", ")
+            );
         }
     }
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
@@ -273,8 +349,18 @@ mod tests {
     #[test]
     fn cartesian_product_first_key_slowest() {
         let params = vec![
-            ("c.a[3]".to_string(), vec![Toml::Float(0.5), Toml::Float(0.68)]),
-            ("c.mode".to_string(), vec![Toml::String("x".into()), Toml::String("y".into()), Toml::String("z".into())]),
+            (
+                "c.a[3]".to_string(),
+                vec![Toml::Float(0.5), Toml::Float(0.68)],
+            ),
+            (
+                "c.mode".to_string(),
+                vec![
+                    Toml::String("x".into()),
+                    Toml::String("y".into()),
+                    Toml::String("z".into()),
+                ],
+            ),
         ];
         let r = runs(&params);
         assert_eq!(r.len(), 6);

@@ -124,10 +124,17 @@ impl EnumType {
         self.items.iter().find(|(n, _)| n == item).map(|(_, v)| *v)
     }
     pub fn item_of(&self, value: i32) -> Option<&str> {
-        self.items.iter().find(|(_, v)| *v == value).map(|(n, _)| n.as_str())
+        self.items
+            .iter()
+            .find(|(_, v)| *v == value)
+            .map(|(n, _)| n.as_str())
     }
     pub fn item_list(&self) -> String {
-        self.items.iter().map(|(n, v)| format!("{n} ({v})")).collect::<Vec<_>>().join(", ")
+        self.items
+            .iter()
+            .map(|(n, v)| format!("{n} ({v})"))
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 }
 
@@ -191,26 +198,38 @@ fn attr_bool(node: roxmltree::Node, name: &str) -> bool {
 
 fn attr_f64(node: roxmltree::Node, name: &str, what: &str) -> Result<Option<f64>> {
     node.attribute(name)
-        .map(|s| s.trim().parse::<f64>().with_context(|| format!("{what}: attribute {name}=\"{s}\" is not a number")))
+        .map(|s| {
+            s.trim()
+                .parse::<f64>()
+                .with_context(|| format!("{what}: attribute {name}=\"{s}\" is not a number"))
+        })
         .transpose()
 }
 
 impl ModelDescription {
     pub fn parse(xml: &str) -> Result<ModelDescription> {
-        let doc = roxmltree::Document::parse(xml).context("modelDescription.xml is not well-formed XML")?;
+        let doc = roxmltree::Document::parse(xml)
+            .context("modelDescription.xml is not well-formed XML")?;
         let root = doc.root_element();
         if root.tag_name().name() != "fmiModelDescription" {
-            bail!("modelDescription.xml: the root element is <{}>, not <fmiModelDescription>", root.tag_name().name());
+            bail!(
+                "modelDescription.xml: the root element is <{}>, not <fmiModelDescription>",
+                root.tag_name().name()
+            );
         }
         let fmi_version = root.attribute("fmiVersion").unwrap_or("").to_string();
         if fmi_version != "2.0" {
-            bail!("modelDescription.xml: fmiVersion=\"{fmi_version}\"; this master imports FMI 2.0 only");
+            bail!(
+                "modelDescription.xml: fmiVersion=\"{fmi_version}\"; this master imports FMI 2.0 only"
+            );
         }
         let child = |name: &str| root.children().find(|n| n.has_tag_name(name));
         let cs = child("CoSimulation")
             .context("modelDescription.xml: no <CoSimulation> element (this master runs Co-Simulation FMUs only)")?;
-        let model_identifier =
-            cs.attribute("modelIdentifier").context("<CoSimulation> has no modelIdentifier")?.to_string();
+        let model_identifier = cs
+            .attribute("modelIdentifier")
+            .context("<CoSimulation> has no modelIdentifier")?
+            .to_string();
 
         let mut default_experiment = DefaultExperiment::default();
         if let Some(de) = child("DefaultExperiment") {
@@ -226,11 +245,21 @@ impl ModelDescription {
         if let Some(ud) = child("UnitDefinitions") {
             for u in ud.children().filter(|n| n.has_tag_name("Unit")) {
                 let name = u.attribute("name").unwrap_or("").to_string();
-                let mut def = UnitDef { exponents: [0; 8], factor: 1.0, offset: 0.0 };
+                let mut def = UnitDef {
+                    exponents: [0; 8],
+                    factor: 1.0,
+                    offset: 0.0,
+                };
                 if let Some(b) = u.children().find(|n| n.has_tag_name("BaseUnit")) {
-                    for (k, base) in ["kg", "m", "s", "A", "K", "mol", "cd", "rad"].iter().enumerate() {
+                    for (k, base) in ["kg", "m", "s", "A", "K", "mol", "cd", "rad"]
+                        .iter()
+                        .enumerate()
+                    {
                         if let Some(v) = b.attribute(*base) {
-                            def.exponents[k] = v.trim().parse().with_context(|| format!("unit {name}: {base}=\"{v}\""))?;
+                            def.exponents[k] = v
+                                .trim()
+                                .parse()
+                                .with_context(|| format!("unit {name}: {base}=\"{v}\""))?;
                         }
                     }
                     def.factor = attr_f64(b, "factor", "BaseUnit")?.unwrap_or(1.0);
@@ -253,7 +282,9 @@ impl ModelDescription {
                         let value = it
                             .attribute("value")
                             .and_then(|v| v.trim().parse::<i32>().ok())
-                            .with_context(|| format!("enumeration {name}: item {item} has no integer value"))?;
+                            .with_context(|| {
+                                format!("enumeration {name}: item {item} has no integer value")
+                            })?;
                         items.push((item, value));
                     }
                     enums.insert(name.clone(), EnumType { name, items });
@@ -268,7 +299,10 @@ impl ModelDescription {
         let mv = child("ModelVariables").context("modelDescription.xml: no <ModelVariables>")?;
         let mut variables = Vec::new();
         for sv in mv.children().filter(|n| n.has_tag_name("ScalarVariable")) {
-            let name = sv.attribute("name").context("a ScalarVariable has no name")?.to_string();
+            let name = sv
+                .attribute("name")
+                .context("a ScalarVariable has no name")?
+                .to_string();
             let what = format!("variable `{name}`");
             let vr = sv
                 .attribute("valueReference")
@@ -276,7 +310,9 @@ impl ModelDescription {
                 .with_context(|| format!("{what}: no valid valueReference"))?;
             let causality = match sv.attribute("causality") {
                 None => Causality::Local,
-                Some(c) => Causality::parse(c).with_context(|| format!("{what}: causality=\"{c}\""))?,
+                Some(c) => {
+                    Causality::parse(c).with_context(|| format!("{what}: causality=\"{c}\""))?
+                }
             };
             let elem = sv
                 .children()
@@ -293,26 +329,37 @@ impl ModelDescription {
             let variability = match sv.attribute("variability") {
                 None if ty == VarType::Real => Variability::Continuous,
                 None => Variability::Discrete,
-                Some(v) => Variability::parse(v).with_context(|| format!("{what}: variability=\"{v}\""))?,
+                Some(v) => {
+                    Variability::parse(v).with_context(|| format!("{what}: variability=\"{v}\""))?
+                }
             };
             let declared_type = elem.attribute("declaredType").map(str::to_string);
-            let unit = elem
-                .attribute("unit")
-                .map(str::to_string)
-                .or_else(|| declared_type.as_ref().and_then(|t| type_units.get(t).cloned()));
+            let unit = elem.attribute("unit").map(str::to_string).or_else(|| {
+                declared_type
+                    .as_ref()
+                    .and_then(|t| type_units.get(t).cloned())
+            });
             let start = match elem.attribute("start") {
                 None => None,
                 Some(s) => Some(match ty {
-                    VarType::Real => Start::Real(s.trim().parse().with_context(|| format!("{what}: start=\"{s}\""))?),
-                    VarType::Integer | VarType::Enumeration => {
-                        Start::Integer(s.trim().parse().with_context(|| format!("{what}: start=\"{s}\""))?)
-                    }
+                    VarType::Real => Start::Real(
+                        s.trim()
+                            .parse()
+                            .with_context(|| format!("{what}: start=\"{s}\""))?,
+                    ),
+                    VarType::Integer | VarType::Enumeration => Start::Integer(
+                        s.trim()
+                            .parse()
+                            .with_context(|| format!("{what}: start=\"{s}\""))?,
+                    ),
                     VarType::Boolean => Start::Boolean(matches!(s.trim(), "true" | "1")),
                     VarType::String => Start::String(s.to_string()),
                 }),
             };
             if ty == VarType::Enumeration {
-                let t = declared_type.as_deref().with_context(|| format!("{what}: an Enumeration needs a declaredType"))?;
+                let t = declared_type
+                    .as_deref()
+                    .with_context(|| format!("{what}: an Enumeration needs a declaredType"))?;
                 if !enums.contains_key(t) {
                     bail!("{what}: declaredType=\"{t}\" is not an enumeration of TypeDefinitions");
                 }
@@ -330,11 +377,18 @@ impl ModelDescription {
                 description: sv.attribute("description").unwrap_or("").to_string(),
             });
         }
-        let by_name = variables.iter().enumerate().map(|(i, v)| (v.name.clone(), i)).collect();
+        let by_name = variables
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.name.clone(), i))
+            .collect();
         Ok(ModelDescription {
             fmi_version,
             model_name: root.attribute("modelName").unwrap_or("").to_string(),
-            guid: root.attribute("guid").context("modelDescription.xml has no guid")?.to_string(),
+            guid: root
+                .attribute("guid")
+                .context("modelDescription.xml has no guid")?
+                .to_string(),
             description: root.attribute("description").unwrap_or("").to_string(),
             generation_tool: root.attribute("generationTool").unwrap_or("").to_string(),
             model_identifier,
@@ -347,7 +401,10 @@ impl ModelDescription {
                 .and_then(|s| s.parse().ok())
                 .unwrap_or(0),
             needs_execution_tool: attr_bool(cs, "needsExecutionTool"),
-            can_be_instantiated_only_once_per_process: attr_bool(cs, "canBeInstantiatedOnlyOncePerProcess"),
+            can_be_instantiated_only_once_per_process: attr_bool(
+                cs,
+                "canBeInstantiatedOnlyOncePerProcess",
+            ),
             default_experiment,
             variables,
             units,
@@ -376,11 +433,16 @@ impl ModelDescription {
         }
         match v.causality {
             Causality::Parameter | Causality::Input => Ok(()),
-            Causality::CalculatedParameter => Err("it is a calculatedParameter, computed by the FMU".into()),
+            Causality::CalculatedParameter => {
+                Err("it is a calculatedParameter, computed by the FMU".into())
+            }
             Causality::Independent => Err("it is the independent variable".into()),
             Causality::Output | Causality::Local => match v.initial.as_deref() {
                 Some("exact" | "approx") => Ok(()),
-                _ => Err(format!("it is an {} computed by the FMU (initial = calculated)", v.causality.name())),
+                _ => Err(format!(
+                    "it is an {} computed by the FMU (initial = calculated)",
+                    v.causality.name()
+                )),
             },
         }
     }

@@ -28,7 +28,11 @@ impl log::Log for CaptureLogger {
                 if b.len() >= KEEP {
                     b.remove(0);
                 }
-                b.push((record.target().to_string(), record.level(), record.args().to_string()));
+                b.push((
+                    record.target().to_string(),
+                    record.level(),
+                    record.args().to_string(),
+                ));
             });
         } else if record.level() <= log::Level::Warn {
             eprintln!("cosim: {}: {}", record.level(), record.args());

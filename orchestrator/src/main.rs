@@ -80,7 +80,11 @@ fn main_inner() -> Result<()> {
     let cli = Cli::parse();
     orchestrator::register_native_models();
     match cli.command {
-        Command::Run { scenario, out, native } => {
+        Command::Run {
+            scenario,
+            out,
+            native,
+        } => {
             let (s, fmus) = load(&scenario)?;
             let p = plan::build(&s, &fmus, &[])?;
             for w in &p.warnings {
@@ -103,23 +107,49 @@ fn main_inner() -> Result<()> {
             );
             Ok(())
         }
-        Command::Sweep { scenario, out, jobs, shard, native, no_reuse } => {
+        Command::Sweep {
+            scenario,
+            out,
+            jobs,
+            shard,
+            native,
+            no_reuse,
+        } => {
             let (s, fmus) = load(&scenario)?;
-            let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-            let opts = SweepOptions { jobs, shard, mode: mode(native), reuse: !no_reuse, progress: true };
+            let jobs =
+                jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+            let opts = SweepOptions {
+                jobs,
+                shard,
+                mode: mode(native),
+                reuse: !no_reuse,
+                progress: true,
+            };
             let rep = batch::sweep(&s, &fmus, &out, &opts)?;
             if !rep.failed.is_empty() {
                 for (i, e) in &rep.failed {
                     eprintln!("cosim: run {i} failed: {e}");
                 }
-                bail!("{} of {} runs failed (see {})", rep.failed.len(), rep.runs, out.join("summary.csv").display());
+                bail!(
+                    "{} of {} runs failed (see {})",
+                    rep.failed.len(),
+                    rep.runs,
+                    out.join("summary.csv").display()
+                );
             }
-            eprintln!("cosim: {} runs -> {}", rep.runs, out.join("summary.csv").display());
+            eprintln!(
+                "cosim: {} runs -> {}",
+                rep.runs,
+                out.join("summary.csv").display()
+            );
             Ok(())
         }
         Command::Merge { dirs, out } => {
             let n = batch::merge(&dirs, &out)?;
-            eprintln!("cosim: merged {n} runs -> {}", out.join("summary.csv").display());
+            eprintln!(
+                "cosim: merged {n} runs -> {}",
+                out.join("summary.csv").display()
+            );
             Ok(())
         }
         Command::Info { fmu } => {
@@ -138,7 +168,8 @@ fn main_inner() -> Result<()> {
                 let params = batch::parameters(&s)?;
                 let all = batch::runs(&params);
                 for r in &all {
-                    plan::build(&s, &fmus, &r.values).with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
+                    plan::build(&s, &fmus, &r.values)
+                        .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
                 }
                 runs = all.len();
             }

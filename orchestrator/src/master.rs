@@ -80,7 +80,11 @@ pub struct Stopped {
 fn fail(plan: &Plan, instance: usize, call: &str, t: f64, f: Failure) -> anyhow::Error {
     let name = &plan.instances[instance].name;
     let log = crate::fmu_log::messages(name);
-    let log = if log.is_empty() { "(the FMU logged nothing)".to_string() } else { log };
+    let log = if log.is_empty() {
+        "(the FMU logged nothing)".to_string()
+    } else {
+        log
+    };
     anyhow!("instance `{name}`: {call} returned {f} at t = {t}\nFMU log of `{name}`:\n{log}")
 }
 
@@ -110,11 +114,20 @@ impl Runtime<'_> {
             let v = self.reads[l.from.instance].get(l.from.kind, l.from.index);
             match l.from.kind {
                 // Integers and booleans are copied as such (the f64 round trip is exact).
-                Kind::Real => self.writes[l.to.instance].real[l.to.index] = self.reads[l.from.instance].real[l.from.index],
+                Kind::Real => {
+                    self.writes[l.to.instance].real[l.to.index] =
+                        self.reads[l.from.instance].real[l.from.index]
+                }
                 kind => self.writes[l.to.instance].set(kind, l.to.index, v),
             }
         }
-        for ((src, signal), out) in self.plan.sources.iter().zip(&self.signals).zip(&mut self.source_out) {
+        for ((src, signal), out) in self
+            .plan
+            .sources
+            .iter()
+            .zip(&self.signals)
+            .zip(&mut self.source_out)
+        {
             signal.eval(t, out, &mut self.scratch);
             for (slot, v) in src.targets.iter().zip(out.iter()) {
                 self.writes[slot.instance].set(slot.kind, slot.index, *v);
@@ -155,19 +168,43 @@ pub fn simulate(
     recorder: &mut Recorder,
 ) -> std::result::Result<Outcome, Box<Stopped>> {
     let t_init = Instant::now();
-    let mut outcome = Outcome { rows: 0, probes: Vec::new(), init_seconds: 0.0, loop_seconds: 0.0 };
+    let mut outcome = Outcome {
+        rows: 0,
+        probes: Vec::new(),
+        init_seconds: 0.0,
+        loop_seconds: 0.0,
+    };
     let mut rt = Runtime {
         plan,
-        reads: plan.instances.iter().map(|i| Buffers::new(&i.reads)).collect(),
-        writes: plan.instances.iter().map(|i| Buffers::new(&i.writes)).collect(),
+        reads: plan
+            .instances
+            .iter()
+            .map(|i| Buffers::new(&i.reads))
+            .collect(),
+        writes: plan
+            .instances
+            .iter()
+            .map(|i| Buffers::new(&i.writes))
+            .collect(),
         signals: plan.sources.iter().map(|s| s.signal.clone()).collect(),
-        source_out: plan.sources.iter().map(|s| vec![0.0; s.signal.width()]).collect(),
+        source_out: plan
+            .sources
+            .iter()
+            .map(|s| vec![0.0; s.signal.width()])
+            .collect(),
         scratch: Vec::new(),
         row: vec![0.0; plan.columns.len()],
     };
-    let dims = plan.sources.iter().map(|s| s.signal.width()).max().unwrap_or(0);
+    let dims = plan
+        .sources
+        .iter()
+        .map(|s| s.signal.width())
+        .max()
+        .unwrap_or(0);
     rt.scratch = vec![0.0; 3 * dims];
-    outcome.probes.reserve(plan.probes.len() * (plan.steps as usize + 1));
+    outcome
+        .probes
+        .reserve(plan.probes.len() * (plan.steps as usize + 1));
 
     let stop = |error: anyhow::Error, outcome: Outcome| Box::new(Stopped { error, outcome });
     if let Err(e) = initialize(plan, slaves, &mut rt) {
@@ -192,7 +229,15 @@ pub fn simulate(
         let next = plan.time(k + 1);
         let mut advance = || -> Result<()> {
             for (i, s) in slaves.iter_mut().enumerate() {
-                s.do_step(t, plan.step).map_err(|f| fail(plan, i, &format!("fmi2DoStep(t = {t}, h = {})", plan.step), t, f))?;
+                s.do_step(t, plan.step).map_err(|f| {
+                    fail(
+                        plan,
+                        i,
+                        &format!("fmi2DoStep(t = {t}, h = {})", plan.step),
+                        t,
+                        f,
+                    )
+                })?;
             }
             rt.read_outputs(slaves, next)?;
             rt.set_inputs(slaves, next)?;
@@ -216,12 +261,19 @@ pub fn simulate(
 
 fn initialize(plan: &Plan, slaves: &mut [Box<dyn Slave>], rt: &mut Runtime) -> Result<()> {
     if slaves.len() != plan.instances.len() {
-        bail!("{} slaves for {} instances", slaves.len(), plan.instances.len());
+        bail!(
+            "{} slaves for {} instances",
+            slaves.len(),
+            plan.instances.len()
+        );
     }
     let t = plan.start;
     for (i, (inst, s)) in plan.instances.iter().zip(slaves.iter_mut()).enumerate() {
         let check = |r: Status, call: &str| r.map_err(|f| fail(plan, i, call, t, f));
-        check(s.setup_experiment(plan.tolerance, plan.start, Some(plan.stop)), "fmi2SetupExperiment")?;
+        check(
+            s.setup_experiment(plan.tolerance, plan.start, Some(plan.stop)),
+            "fmi2SetupExperiment",
+        )?;
         let (mut rv, mut r) = (Vec::new(), Vec::new());
         let (mut iv, mut n) = (Vec::new(), Vec::new());
         let (mut bv, mut b) = (Vec::new(), Vec::new());
@@ -260,7 +312,9 @@ fn initialize(plan: &Plan, slaves: &mut [Box<dyn Slave>], rt: &mut Runtime) -> R
         if let Signal::MinimumJerk { profile, .. } = signal {
             for (k, (i, vr)) in src.relative_to.iter().enumerate() {
                 let mut v = [0.0];
-                slaves[*i].get_real(&[*vr], &mut v).map_err(|f| fail(plan, *i, "fmi2GetReal (relative_to)", t, f))?;
+                slaves[*i]
+                    .get_real(&[*vr], &mut v)
+                    .map_err(|f| fail(plan, *i, "fmi2GetReal (relative_to)", t, f))?;
                 profile.offset[k] = v[0];
             }
         }

@@ -28,16 +28,24 @@ use crate::description::{Causality, Start};
 use crate::plan::{Plan, PlannedInstance, Value};
 
 fn output(inst: &PlannedInstance, name: &str) -> bool {
-    inst.fmu.description.variable(name).is_some_and(|v| v.causality == Causality::Output)
+    inst.fmu
+        .description
+        .variable(name)
+        .is_some_and(|v| v.causality == Causality::Output)
 }
 
 fn controller(instances: &[PlannedInstance]) -> Option<usize> {
-    instances.iter().position(|i| ["p[1]", "adm[1]", "F_ctrl[1]"].iter().any(|n| output(i, n)))
+    instances
+        .iter()
+        .position(|i| ["p[1]", "adm[1]", "F_ctrl[1]"].iter().any(|n| output(i, n)))
 }
 
 fn plant(instances: &[PlannedInstance]) -> Option<usize> {
     let c = controller(instances);
-    instances.iter().enumerate().position(|(k, i)| Some(k) != c && output(i, "F_ext[3]"))
+    instances
+        .iter()
+        .enumerate()
+        .position(|(k, i)| Some(k) != c && output(i, "F_ext[3]"))
 }
 
 /// The (instance, variable) pairs the metrics read.
@@ -67,7 +75,11 @@ pub struct Timing {
 }
 
 /// The series of probe `name` (instance.variable), if probed.
-fn series<'a>(plan: &Plan, data: &'a [f64], name: &str) -> Option<impl Iterator<Item = f64> + use<'a>> {
+fn series<'a>(
+    plan: &Plan,
+    data: &'a [f64],
+    name: &str,
+) -> Option<impl Iterator<Item = f64> + use<'a>> {
     let width = plan.probes.len();
     let col = plan.probes.iter().position(|(n, _)| n == name)?;
     Some(data.chunks_exact(width).map(move |row| row[col]))
@@ -81,13 +93,21 @@ fn opt(x: Option<f64>) -> Json {
 pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Json {
     let h = plan.step;
     let c = controller(&plan.instances).map(|i| plan.instances[i].name.clone());
-    let name = |base: &str, i: usize| c.as_ref().map(|c| format!("{c}.{base}[{i}]")).unwrap_or_default();
+    let name = |base: &str, i: usize| {
+        c.as_ref()
+            .map(|c| format!("{c}.{base}[{i}]"))
+            .unwrap_or_default()
+    };
 
     let rms: Vec<Json> = (1..=6)
         .map(|i| {
             series(plan, data, &name("p", i)).map_or(Json::Null, |s| {
                 let (sum, n) = s.fold((0.0, 0usize), |(a, n), x| (a + x * x, n + 1));
-                if n == 0 { Json::Null } else { json!((sum / n as f64).sqrt()) }
+                if n == 0 {
+                    Json::Null
+                } else {
+                    json!((sum / n as f64).sqrt())
+                }
             })
         })
         .collect();
@@ -96,7 +116,10 @@ pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Js
     let mut jumps = Vec::new();
     let mut rate_jumps = Vec::new();
     for i in 1..=6 {
-        let (Some(adm), Some(f)) = (series(plan, data, &name("adm", i)), series(plan, data, &name("F_ctrl", i))) else {
+        let (Some(adm), Some(f)) = (
+            series(plan, data, &name("adm", i)),
+            series(plan, data, &name("F_ctrl", i)),
+        ) else {
             switches.push(Json::Null);
             jumps.push(Json::Null);
             rate_jumps.push(Json::Null);
@@ -124,7 +147,9 @@ pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Js
 
     let (mut overshoot, mut overshoot_abs, mut final_force) = (None, None, None);
     if let Some(pl) = plant(&plan.instances) {
-        let fz: Vec<f64> = series(plan, data, &format!("{}.F_ext[3]", plan.instances[pl].name)).unwrap().collect();
+        let fz: Vec<f64> = series(plan, data, &format!("{}.F_ext[3]", plan.instances[pl].name))
+            .unwrap()
+            .collect();
         if let Some(&last) = fz.last() {
             final_force = Some(last);
             if last.abs() >= 1e-9 {
@@ -144,15 +169,38 @@ pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Js
             .starts
             .iter()
             .find(|s| s.name == "tau.rate_max")
-            .and_then(|s| if let Value::Real(x) = s.value { Some(x) } else { None })
-            .or_else(|| match inst.fmu.description.variable("tau.rate_max").and_then(|v| v.start.clone()) {
-                Some(Start::Real(x)) => Some(x),
-                _ => None,
+            .and_then(|s| {
+                if let Value::Real(x) = s.value {
+                    Some(x)
+                } else {
+                    None
+                }
+            })
+            .or_else(|| {
+                match inst
+                    .fmu
+                    .description
+                    .variable("tau.rate_max")
+                    .and_then(|v| v.start.clone())
+                {
+                    Some(Start::Real(x)) => Some(x),
+                    _ => None,
+                }
             });
-        let taus: Vec<Vec<f64>> = (1..=7).filter_map(|j| series(plan, data, &name("tau", j))).map(Iterator::collect).collect();
+        let taus: Vec<Vec<f64>> = (1..=7)
+            .filter_map(|j| series(plan, data, &name("tau", j)))
+            .map(Iterator::collect)
+            .collect();
         if let (Some(rmax), false) = (rate_max, taus.is_empty()) {
             let limit = rmax * h * (1.0 - 1e-9);
-            let n: usize = taus.iter().map(|t| t.windows(2).filter(|w| (w[1] - w[0]).abs() >= limit).count()).sum();
+            let n: usize = taus
+                .iter()
+                .map(|t| {
+                    t.windows(2)
+                        .filter(|w| (w[1] - w[0]).abs() >= limit)
+                        .count()
+                })
+                .sum();
             saturations = Some(n);
         }
     }
@@ -212,7 +260,12 @@ pub fn summary_values(m: &Json) -> Vec<String> {
         (!v.is_empty()).then(|| v.iter().sum())
     });
     out.push(switches.map_or(String::new(), |s| s.to_string()));
-    for k in ["force_jump_max", "force_rate_jump_max", "force_overshoot", "torque_rate_saturations"] {
+    for k in [
+        "force_jump_max",
+        "force_rate_jump_max",
+        "force_overshoot",
+        "torque_rate_saturations",
+    ] {
         out.push(fmt(&m[k]));
     }
     out

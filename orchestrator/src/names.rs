@@ -42,7 +42,9 @@ pub fn split_elements(name: &str) -> Result<(&str, Elements), String> {
         return Ok((name, Elements::Whole));
     };
     let Some(inner) = name[open + 1..].strip_suffix(']') else {
-        return Err(format!("`{name}`: an element range must end the name, as in `q[1..7]`"));
+        return Err(format!(
+            "`{name}`: an element range must end the name, as in `q[1..7]`"
+        ));
     };
     let base = &name[..open];
     if base.is_empty() {
@@ -59,7 +61,9 @@ pub fn split_elements(name: &str) -> Result<(&str, Elements), String> {
         Some((a, b)) => {
             let (a, b) = (index(a)?, index(b)?);
             if b < a {
-                return Err(format!("`{name}`: the range {a}..{b} is empty (write the lower index first)"));
+                return Err(format!(
+                    "`{name}`: the range {a}..{b} is empty (write the lower index first)"
+                ));
             }
             Elements::Range(a, b)
         }
@@ -79,7 +83,11 @@ impl VarRef {
             return Err(format!("`{text}`: expected `instance.variable`"));
         }
         let (base, elements) = split_elements(rest)?;
-        Ok(VarRef { instance: instance.to_string(), base: base.to_string(), elements })
+        Ok(VarRef {
+            instance: instance.to_string(),
+            base: base.to_string(),
+            elements,
+        })
     }
 
     /// The element names this reference stands for, given a lookup of the instance's
@@ -90,7 +98,11 @@ impl VarRef {
 }
 
 /// Expands `base` with `elements` to variable names checked with `exists`.
-pub fn expand_name(base: &str, elements: Elements, exists: impl Fn(&str) -> bool) -> Result<Vec<String>, String> {
+pub fn expand_name(
+    base: &str,
+    elements: Elements,
+    exists: impl Fn(&str) -> bool,
+) -> Result<Vec<String>, String> {
     let element = |i: u32| format!("{base}[{i}]");
     match elements {
         Elements::Whole if exists(base) => Ok(vec![base.to_string()]),
@@ -104,7 +116,11 @@ pub fn expand_name(base: &str, elements: Elements, exists: impl Fn(&str) -> bool
         }
         Elements::One(i) => {
             let n = element(i);
-            if exists(&n) { Ok(vec![n]) } else { Err(format!("no variable `{n}`")) }
+            if exists(&n) {
+                Ok(vec![n])
+            } else {
+                Err(format!("no variable `{n}`"))
+            }
         }
         Elements::Range(a, b) => {
             let names: Vec<String> = (a..=b).map(element).collect();
@@ -119,7 +135,9 @@ pub fn expand_name(base: &str, elements: Elements, exists: impl Fn(&str) -> bool
 /// A connection `from -> to`.
 pub fn parse_connection(text: &str) -> Result<(VarRef, VarRef), String> {
     let Some((from, to)) = text.split_once("->") else {
-        return Err(format!("`{text}`: expected `instance.output -> instance.input`"));
+        return Err(format!(
+            "`{text}`: expected `instance.output -> instance.input`"
+        ));
     };
     Ok((VarRef::parse(from)?, VarRef::parse(to)?))
 }
@@ -131,13 +149,28 @@ mod tests {
     #[test]
     fn parses_ranges_and_elements() {
         let r = VarRef::parse("plant.q[1..7]").unwrap();
-        assert_eq!((r.instance.as_str(), r.base.as_str(), r.elements), ("plant", "q", Elements::Range(1, 7)));
+        assert_eq!(
+            (r.instance.as_str(), r.base.as_str(), r.elements),
+            ("plant", "q", Elements::Range(1, 7))
+        );
         let r = VarRef::parse(" controller.switch.init ").unwrap();
-        assert_eq!((r.instance.as_str(), r.base.as_str(), r.elements), ("controller", "switch.init", Elements::Whole));
+        assert_eq!(
+            (r.instance.as_str(), r.base.as_str(), r.elements),
+            ("controller", "switch.init", Elements::Whole)
+        );
         let r = VarRef::parse("c.K_env[3]").unwrap();
         assert_eq!(r.elements, Elements::One(3));
         assert_eq!(r.to_string(), "c.K_env[3]");
-        for bad in ["plant", ".q", "plant.", "p.q[0]", "p.q[3..1]", "p.q[1..x]", "p.q[1", "p.[1]"] {
+        for bad in [
+            "plant",
+            ".q",
+            "plant.",
+            "p.q[0]",
+            "p.q[3..1]",
+            "p.q[1..x]",
+            "p.q[1",
+            "p.[1]",
+        ] {
             assert!(VarRef::parse(bad).is_err(), "{bad}");
         }
     }
@@ -146,10 +179,19 @@ mod tests {
     fn expands_against_a_model() {
         let vars = ["q[1]", "q[2]", "q[3]", "u"];
         let exists = |n: &str| vars.contains(&n);
-        assert_eq!(VarRef::parse("a.q").unwrap().expand(exists).unwrap(), ["q[1]", "q[2]", "q[3]"]);
-        assert_eq!(VarRef::parse("a.q[2..3]").unwrap().expand(exists).unwrap(), ["q[2]", "q[3]"]);
+        assert_eq!(
+            VarRef::parse("a.q").unwrap().expand(exists).unwrap(),
+            ["q[1]", "q[2]", "q[3]"]
+        );
+        assert_eq!(
+            VarRef::parse("a.q[2..3]").unwrap().expand(exists).unwrap(),
+            ["q[2]", "q[3]"]
+        );
         assert_eq!(VarRef::parse("a.u").unwrap().expand(exists).unwrap(), ["u"]);
-        let e = VarRef::parse("a.q[2..4]").unwrap().expand(exists).unwrap_err();
+        let e = VarRef::parse("a.q[2..4]")
+            .unwrap()
+            .expand(exists)
+            .unwrap_err();
         assert!(e.contains("q[4]"), "{e}");
         assert!(VarRef::parse("a.v").unwrap().expand(exists).is_err());
     }

@@ -30,12 +30,22 @@ pub fn register<M: Model>() {
 
 /// The modelIdentifiers native mode can run.
 pub fn registered() -> Vec<&'static str> {
-    REGISTRY.read().expect("registry lock").iter().map(|(id, _)| *id).collect()
+    REGISTRY
+        .read()
+        .expect("registry lock")
+        .iter()
+        .map(|(id, _)| *id)
+        .collect()
 }
 
 pub fn instantiate(fmu: &Fmu, name: &str) -> Result<Box<dyn Slave>> {
     let id = &fmu.description.model_identifier;
-    let found = REGISTRY.read().expect("registry lock").iter().find(|(i, _)| i == id).map(|(_, c)| *c);
+    let found = REGISTRY
+        .read()
+        .expect("registry lock")
+        .iter()
+        .find(|(i, _)| i == id)
+        .map(|(_, c)| *c);
     match found {
         Some(c) => c(fmu, name),
         None => {
@@ -43,7 +53,11 @@ pub fn instantiate(fmu: &Fmu, name: &str) -> Result<Box<dyn Slave>> {
             bail!(
                 "--native: no native model for modelIdentifier `{id}` ({}); linked models: {}",
                 fmu.path.display(),
-                if known.is_empty() { "none".to_string() } else { known.join(", ") }
+                if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                }
             )
         }
     }
@@ -82,7 +96,10 @@ impl<M: Model> NativeSlave<M> {
         let resources = Some(fmu.unpacked().join("resources"));
         let mut model = M::new();
         if let Err(e) = model.instantiated(resources.as_deref()) {
-            bail!("cannot instantiate `{name}` (native {}): {e}", M::MODEL_IDENTIFIER);
+            bail!(
+                "cannot instantiate `{name}` (native {}): {e}",
+                M::MODEL_IDENTIFIER
+            );
         }
         Ok(Box::new(NativeSlave {
             name: name.to_string(),
@@ -90,7 +107,11 @@ impl<M: Model> NativeSlave<M> {
             table,
             by_vr,
             resources,
-            experiment: Experiment { start_time: 0.0, stop_time: None, tolerance: None },
+            experiment: Experiment {
+                start_time: 0.0,
+                stop_time: None,
+                tolerance: None,
+            },
         }))
     }
 
@@ -108,8 +129,17 @@ impl<M: Model> NativeSlave<M> {
 }
 
 impl<M: Model> Slave for NativeSlave<M> {
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
-        self.experiment = Experiment { start_time: start, stop_time: stop, tolerance };
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
+        self.experiment = Experiment {
+            start_time: start,
+            stop_time: stop,
+            tolerance,
+        };
         Ok(())
     }
     fn enter_initialization_mode(&mut self) -> Status {
@@ -117,7 +147,9 @@ impl<M: Model> Slave for NativeSlave<M> {
     }
     fn exit_initialization_mode(&mut self) -> Status {
         let e = self.experiment;
-        self.model.exit_initialization(&e).map_err(|e| self.error(format!("exit_initialization: {e}")))
+        self.model
+            .exit_initialization(&e)
+            .map_err(|e| self.error(format!("exit_initialization: {e}")))
     }
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
         for (vr, out) in vrs.iter().zip(values) {
@@ -195,7 +227,11 @@ impl<M: Model> Slave for NativeSlave<M> {
         match self.model.do_step(t, h) {
             Ok(()) => Ok(()),
             Err(StepError::Discard(m) | StepError::Terminate(m)) => {
-                crate::fmu_log::push(&self.name, log::Level::Trace, format!("do_step({t}, {h}): {m}"));
+                crate::fmu_log::push(
+                    &self.name,
+                    log::Level::Trace,
+                    format!("do_step({t}, {h}): {m}"),
+                );
                 Err(Failure::Discard)
             }
             Err(StepError::Error(m)) => Err(self.error(format!("do_step({t}, {h}): {m}"))),

@@ -187,7 +187,12 @@ pub fn load_fmus(scenario: &Scenario) -> Result<Vec<Arc<Fmu>>> {
             Some(f) => f.clone(),
             None => {
                 let f = Arc::new(Fmu::load(&path).map_err(|e| {
-                    e.context(format!("instances[{}] (`{}`): fmu = {:?}", i + 1, inst.name, inst.fmu))
+                    e.context(format!(
+                        "instances[{}] (`{}`): fmu = {:?}",
+                        i + 1,
+                        inst.name,
+                        inst.fmu
+                    ))
                 })?);
                 cache.insert(key, f.clone());
                 f
@@ -204,10 +209,19 @@ fn find_instance(instances: &[PlannedInstance], name: &str) -> Option<usize> {
 
 /// Resolves a reference to (instance, variables).
 fn resolve(instances: &[PlannedInstance], r: &VarRef) -> Result<(usize, Vec<Variable>), String> {
-    let i = find_instance(instances, &r.instance).ok_or_else(|| format!("no instance `{}`", r.instance))?;
+    let i = find_instance(instances, &r.instance)
+        .ok_or_else(|| format!("no instance `{}`", r.instance))?;
     let md = &instances[i].fmu.description;
-    let names = r.expand(|n| md.has(n)).map_err(|e| format!("{e} in instance `{}`", r.instance))?;
-    Ok((i, names.iter().map(|n| md.variable(n).expect("expanded").clone()).collect()))
+    let names = r
+        .expand(|n| md.has(n))
+        .map_err(|e| format!("{e} in instance `{}`", r.instance))?;
+    Ok((
+        i,
+        names
+            .iter()
+            .map(|n| md.variable(n).expect("expanded").clone())
+            .collect(),
+    ))
 }
 
 /// Collects errors; `finish` fails with all of them.
@@ -236,32 +250,54 @@ pub fn typed_value(md: &ModelDescription, v: &Variable, value: &Toml) -> Result<
     match (v.ty, value) {
         (VarType::Real, Toml::Float(x)) => Ok(Value::Real(*x)),
         (VarType::Real, Toml::Integer(i)) => Ok(Value::Real(*i as f64)),
-        (VarType::Integer, Toml::Integer(i)) => {
-            i32::try_from(*i).map(Value::Integer).map_err(|_| format!("{i} does not fit an fmi2Integer"))
-        }
+        (VarType::Integer, Toml::Integer(i)) => i32::try_from(*i)
+            .map(Value::Integer)
+            .map_err(|_| format!("{i} does not fit an fmi2Integer")),
         (VarType::Boolean, Toml::Boolean(b)) => Ok(Value::Boolean(*b)),
         (VarType::String, Toml::String(s)) => Ok(Value::String(s.clone())),
         (VarType::Enumeration, Toml::String(item)) => {
-            let e = md.enum_type(v).expect("checked when parsing the description");
-            e.value_of(item)
-                .map(Value::Integer)
-                .ok_or_else(|| format!("`{item}` is not an item of enumeration {} (items: {})", e.name, e.item_list()))
+            let e = md
+                .enum_type(v)
+                .expect("checked when parsing the description");
+            e.value_of(item).map(Value::Integer).ok_or_else(|| {
+                format!(
+                    "`{item}` is not an item of enumeration {} (items: {})",
+                    e.name,
+                    e.item_list()
+                )
+            })
         }
         (VarType::Enumeration, Toml::Integer(i)) => {
-            let e = md.enum_type(v).expect("checked when parsing the description");
+            let e = md
+                .enum_type(v)
+                .expect("checked when parsing the description");
             i32::try_from(*i)
                 .ok()
                 .filter(|i| e.item_of(*i).is_some())
                 .map(Value::Integer)
-                .ok_or_else(|| format!("{i} is not a value of enumeration {} (items: {})", e.name, e.item_list()))
+                .ok_or_else(|| {
+                    format!(
+                        "{i} is not a value of enumeration {} (items: {})",
+                        e.name,
+                        e.item_list()
+                    )
+                })
         }
-        (ty, _) => Err(format!("`{}` is a {} variable, the value is a TOML {got}", v.name, ty.name())),
+        (ty, _) => Err(format!(
+            "`{}` is a {} variable, the value is a TOML {got}",
+            v.name,
+            ty.name()
+        )),
     }
 }
 
 /// Expands a start-value key (`k`, `q`, `q[2]`, `q[1..3]`) with its value (scalar or array)
 /// to (element name, scalar value) pairs.
-fn expand_start(md: &ModelDescription, key: &str, value: &Toml) -> Result<Vec<(String, Toml)>, String> {
+fn expand_start(
+    md: &ModelDescription,
+    key: &str,
+    value: &Toml,
+) -> Result<Vec<(String, Toml)>, String> {
     let (base, elements) = split_elements(key)?;
     let names = crate::names::expand_name(base, elements, |n| md.has(n))?;
     match value {
@@ -281,7 +317,11 @@ fn expand_start(md: &ModelDescription, key: &str, value: &Toml) -> Result<Vec<(S
             Ok(names.into_iter().zip(items.iter().cloned()).collect())
         }
         scalar if names.len() == 1 => Ok(vec![(names[0].clone(), scalar.clone())]),
-        _ => Err(format!("`{key}` has {} elements; give an array of {} values", names.len(), names.len())),
+        _ => Err(format!(
+            "`{key}` has {} elements; give an array of {} values",
+            names.len(),
+            names.len()
+        )),
     }
 }
 
@@ -298,11 +338,16 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
     if !(step > 0.0 && step.is_finite()) {
         p.push(format!("{file}: `step` = {step} must be a positive number"));
     } else if !(stop > start) {
-        p.push(format!("{file}: `stop` = {stop} must be after `start` = {start}"));
+        p.push(format!(
+            "{file}: `stop` = {stop} must be after `start` = {start}"
+        ));
     } else {
         let n = ((stop - start) / step).round();
         if (start + n * step - stop).abs() > 1e-9 * step.max(stop.abs()) {
-            p.push(format!("{file}: `stop` - `start` = {} is not a whole number of steps of {step}", stop - start));
+            p.push(format!(
+                "{file}: `stop` - `start` = {} is not a whole number of steps of {step}",
+                stop - start
+            ));
         }
         steps = n as u64;
     }
@@ -313,10 +358,15 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
     for (i, (spec, fmu)) in scenario.instances.iter().zip(fmus).enumerate() {
         let key = format!("instances[{}] (`{}`)", i + 1, spec.name);
         if spec.name.is_empty() || spec.name.contains('.') {
-            p.push(format!("{key}: an instance name must be non-empty and contain no `.`"));
+            p.push(format!(
+                "{key}: an instance name must be non-empty and contain no `.`"
+            ));
         }
         if !names.insert(spec.name.clone()) {
-            p.push(format!("{key}: the instance name `{}` is used twice", spec.name));
+            p.push(format!(
+                "{key}: the instance name `{}` is used twice",
+                spec.name
+            ));
         }
         let md = &fmu.description;
         if let Some(s) = md.default_experiment.step {
@@ -348,7 +398,12 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
 
     // --- start values (scenario, then sweep overrides)
     let mut given_start: HashSet<(usize, u32)> = HashSet::new();
-    let mut apply_start = |instances: &mut Vec<PlannedInstance>, p: &mut Problems, i: usize, key: &str, value: &Toml, what: &str| {
+    let mut apply_start = |instances: &mut Vec<PlannedInstance>,
+                           p: &mut Problems,
+                           i: usize,
+                           key: &str,
+                           value: &Toml,
+                           what: &str| {
         let fmu = instances[i].fmu.clone();
         let md = &fmu.description;
         let pairs = match expand_start(md, key, value) {
@@ -358,7 +413,9 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
         for (name, v) in pairs {
             let var = md.variable(&name).expect("expanded names exist");
             if let Err(why) = ModelDescription::settable_start(var) {
-                p.push(format!("{what}: `{name}` cannot be given a start value: {why}"));
+                p.push(format!(
+                    "{what}: `{name}` cannot be given a start value: {why}"
+                ));
                 continue;
             }
             match typed_value(md, var, &v) {
@@ -367,7 +424,11 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                     let starts = &mut instances[i].starts;
                     match starts.iter_mut().find(|s| s.vr == var.vr) {
                         Some(s) => s.value = value,
-                        None => starts.push(StartValue { name, vr: var.vr, value }),
+                        None => starts.push(StartValue {
+                            name,
+                            vr: var.vr,
+                            value,
+                        }),
                     }
                 }
                 Err(e) => p.push(format!("{what}: {e}")),
@@ -390,19 +451,27 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
             Ok(r) => match find_instance(&instances, &r.instance) {
                 None => p.push(format!("{what}: no instance `{}`", r.instance)),
                 Some(i) => {
-                    let local = key.split_once('.').map(|x| x.1).unwrap_or_default().to_string();
+                    let local = key
+                        .split_once('.')
+                        .map(|x| x.1)
+                        .unwrap_or_default()
+                        .to_string();
                     apply_start(&mut instances, &mut p, i, &local, value, &what);
                 }
             },
         }
     }
 
-
     // --- connections
     let mut driven: HashMap<(usize, u32), String> = HashMap::new();
     let mut links = Vec::new();
     for (c, conn) in scenario.connections.iter().enumerate() {
-        let what = format!("connections[{}] ({}) `{}`", c + 1, scenario.at(conn), conn.get_ref().trim());
+        let what = format!(
+            "connections[{}] ({}) `{}`",
+            c + 1,
+            scenario.at(conn),
+            conn.get_ref().trim()
+        );
         let (from, to) = match parse_connection(conn.get_ref()) {
             Ok(x) => x,
             Err(e) => {
@@ -421,52 +490,92 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
         };
         let ((ia, va), (ib, vb)) = (a, b);
         if va.len() != vb.len() {
-            p.push(format!("{what}: the two sides have different lengths ({} and {} elements)", va.len(), vb.len()));
+            p.push(format!(
+                "{what}: the two sides have different lengths ({} and {} elements)",
+                va.len(),
+                vb.len()
+            ));
             continue;
         }
-        let (mda, mdb) = (&instances[ia].fmu.description, &instances[ib].fmu.description);
+        let (mda, mdb) = (
+            &instances[ia].fmu.description,
+            &instances[ib].fmu.description,
+        );
         let (mda, mdb) = (mda.clone(), mdb.clone());
         for (x, y) in va.iter().zip(&vb) {
-            let (xn, yn) = (format!("{}.{}", from.instance, x.name), format!("{}.{}", to.instance, y.name));
+            let (xn, yn) = (
+                format!("{}.{}", from.instance, x.name),
+                format!("{}.{}", to.instance, y.name),
+            );
             if x.causality != Causality::Output {
-                p.push(format!("{what}: `{xn}` is an {}, not an output (a connection goes output -> input)", x.causality.name()));
+                p.push(format!(
+                    "{what}: `{xn}` is an {}, not an output (a connection goes output -> input)",
+                    x.causality.name()
+                ));
                 continue;
             }
             if y.causality != Causality::Input {
-                p.push(format!("{what}: `{yn}` is an {}, not an input (a connection goes output -> input)", y.causality.name()));
+                p.push(format!(
+                    "{what}: `{yn}` is an {}, not an input (a connection goes output -> input)",
+                    y.causality.name()
+                ));
                 continue;
             }
             if x.ty != y.ty {
-                p.push(format!("{what}: type mismatch: `{xn}` is {}, `{yn}` is {}", x.ty.name(), y.ty.name()));
+                p.push(format!(
+                    "{what}: type mismatch: `{xn}` is {}, `{yn}` is {}",
+                    x.ty.name(),
+                    y.ty.name()
+                ));
                 continue;
             }
             let Some(kind) = Kind::of(x.ty) else {
-                p.push(format!("{what}: String variables cannot be connected (`{xn}`)"));
+                p.push(format!(
+                    "{what}: String variables cannot be connected (`{xn}`)"
+                ));
                 continue;
             };
             if x.ty == VarType::Enumeration {
                 let (ea, eb) = (mda.enum_type(x).unwrap(), mdb.enum_type(y).unwrap());
                 if ea.items != eb.items {
-                    p.push(format!("{what}: enumeration mismatch: `{xn}` is {} ({}), `{yn}` is {} ({})", ea.name, ea.item_list(), eb.name, eb.item_list()));
+                    p.push(format!(
+                        "{what}: enumeration mismatch: `{xn}` is {} ({}), `{yn}` is {} ({})",
+                        ea.name,
+                        ea.item_list(),
+                        eb.name,
+                        eb.item_list()
+                    ));
                     continue;
                 }
             }
             if let (Some(ua), Some(ub)) = (&x.unit, &y.unit) {
                 if !units_match(&mda, ua, &mdb, ub) {
-                    p.push(format!("{what}: unit mismatch: `{xn}` is in {ua}, `{yn}` is in {ub}"));
+                    p.push(format!(
+                        "{what}: unit mismatch: `{xn}` is in {ua}, `{yn}` is in {ub}"
+                    ));
                     continue;
                 }
             }
             if let Some(prev) = driven.get(&(ib, y.vr)) {
-                p.push(format!("{what}: the input `{yn}` is driven twice (also by {prev})"));
+                p.push(format!(
+                    "{what}: the input `{yn}` is driven twice (also by {prev})"
+                ));
                 continue;
             }
             driven.insert((ib, y.vr), format!("connections[{}]", c + 1));
             let fi = instances[ia].reads.slot(kind, x.vr, &x.name);
             let ti = instances[ib].writes.slot(kind, y.vr, &y.name);
             links.push(Link {
-                from: Slot { instance: ia, kind, index: fi },
-                to: Slot { instance: ib, kind, index: ti },
+                from: Slot {
+                    instance: ia,
+                    kind,
+                    index: fi,
+                },
+                to: Slot {
+                    instance: ib,
+                    kind,
+                    index: ti,
+                },
                 from_name: xn,
                 to_name: yn,
             });
@@ -478,23 +587,41 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
     for (s, spec) in scenario.sources.iter().enumerate() {
         let what = format!("sources[{}] ({})", s + 1, scenario.at(spec));
         // Resolves `field` = reference to input targets.
-        let mut targets = |field: &str, text: &str, real_only: bool, p: &mut Problems| -> Option<Vec<(usize, Variable)>> {
-            let r = VarRef::parse(text).map_err(|e| p.push(format!("{what}: {field}: {e}"))).ok()?;
-            let (i, vars) = resolve(&instances, &r).map_err(|e| p.push(format!("{what}: {field} = \"{text}\": {e}"))).ok()?;
+        let mut targets = |field: &str,
+                           text: &str,
+                           real_only: bool,
+                           p: &mut Problems|
+         -> Option<Vec<(usize, Variable)>> {
+            let r = VarRef::parse(text)
+                .map_err(|e| p.push(format!("{what}: {field}: {e}")))
+                .ok()?;
+            let (i, vars) = resolve(&instances, &r)
+                .map_err(|e| p.push(format!("{what}: {field} = \"{text}\": {e}")))
+                .ok()?;
             let mut ok = true;
             for v in &vars {
                 let n = format!("{}.{}", r.instance, v.name);
                 if v.causality != Causality::Input {
-                    p.push(format!("{what}: {field}: `{n}` is an {}; a source drives inputs", v.causality.name()));
+                    p.push(format!(
+                        "{what}: {field}: `{n}` is an {}; a source drives inputs",
+                        v.causality.name()
+                    ));
                     ok = false;
                 } else if real_only && v.ty != VarType::Real {
-                    p.push(format!("{what}: {field}: `{n}` is {}; this source produces Real values", v.ty.name()));
+                    p.push(format!(
+                        "{what}: {field}: `{n}` is {}; this source produces Real values",
+                        v.ty.name()
+                    ));
                     ok = false;
                 } else if v.ty == VarType::String {
-                    p.push(format!("{what}: {field}: `{n}` is a String; sources cannot drive strings"));
+                    p.push(format!(
+                        "{what}: {field}: `{n}` is a String; sources cannot drive strings"
+                    ));
                     ok = false;
                 } else if let Some(prev) = driven.get(&(i, v.vr)) {
-                    p.push(format!("{what}: {field}: the input `{n}` is driven twice (also by {prev})"));
+                    p.push(format!(
+                        "{what}: {field}: the input `{n}` is driven twice (also by {prev})"
+                    ));
                     ok = false;
                 } else {
                     driven.insert((i, v.vr), format!("sources[{}]", s + 1));
@@ -505,10 +632,20 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
         let mut all_targets: Vec<(usize, Variable)> = Vec::new();
         let mut relative_to = Vec::new();
         let signal = match spec.get_ref() {
-            SourceSpec::MinimumJerk { position, velocity, acceleration, relative_to: rel, waypoints } => {
+            SourceSpec::MinimumJerk {
+                position,
+                velocity,
+                acceleration,
+                relative_to: rel,
+                waypoints,
+            } => {
                 let pos = targets("position", position, true, &mut p);
-                let vel = velocity.as_ref().map(|v| targets("velocity", v, true, &mut p));
-                let acc = acceleration.as_ref().map(|v| targets("acceleration", v, true, &mut p));
+                let vel = velocity
+                    .as_ref()
+                    .map(|v| targets("velocity", v, true, &mut p));
+                let acc = acceleration
+                    .as_ref()
+                    .map(|v| targets("acceleration", v, true, &mut p));
                 let Some(pos) = pos else { continue };
                 let n = pos.len();
                 let mut bad = false;
@@ -516,7 +653,10 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                     match t {
                         Some(None) => bad = true,
                         Some(Some(t)) if t.len() != n => {
-                            p.push(format!("{what}: {field} has {} elements, position has {n}", t.len()));
+                            p.push(format!(
+                                "{what}: {field} has {} elements, position has {n}",
+                                t.len()
+                            ));
                             bad = true;
                         }
                         _ => {}
@@ -528,7 +668,10 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                 );
                 let profile = match profile {
                     Ok(pr) if pr.dim() != n => {
-                        p.push(format!("{what}: waypoints have {} pose elements, position has {n}", pr.dim()));
+                        p.push(format!(
+                            "{what}: waypoints have {} pose elements, position has {n}",
+                            pr.dim()
+                        ));
                         continue;
                     }
                     Ok(pr) => pr,
@@ -540,13 +683,17 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                 if let Some(rel) = rel {
                     match VarRef::parse(rel).and_then(|r| resolve(&instances, &r)) {
                         Err(e) => p.push(format!("{what}: relative_to = \"{rel}\": {e}")),
-                        Ok((_, vars)) if vars.len() != n => {
-                            p.push(format!("{what}: relative_to = \"{rel}\" has {} elements, position has {n}", vars.len()))
-                        }
+                        Ok((_, vars)) if vars.len() != n => p.push(format!(
+                            "{what}: relative_to = \"{rel}\" has {} elements, position has {n}",
+                            vars.len()
+                        )),
                         Ok((i, vars)) => {
                             for v in vars {
                                 if v.ty != VarType::Real {
-                                    p.push(format!("{what}: relative_to: `{}` is not a Real", v.name));
+                                    p.push(format!(
+                                        "{what}: relative_to: `{}` is not a Real",
+                                        v.name
+                                    ));
                                 }
                                 relative_to.push((i, v.vr));
                             }
@@ -564,14 +711,24 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                 if let Some(Some(a)) = acc {
                     all_targets.extend(a);
                 }
-                Signal::MinimumJerk { profile, velocity: hv, acceleration: ha }
+                Signal::MinimumJerk {
+                    profile,
+                    velocity: hv,
+                    acceleration: ha,
+                }
             }
             SourceSpec::Constant { target, value } => {
-                let Some(t) = targets("target", target, false, &mut p) else { continue };
+                let Some(t) = targets("target", target, false, &mut p) else {
+                    continue;
+                };
                 let items: Vec<Toml> = match value {
                     Toml::Array(a) if a.len() == t.len() => a.clone(),
                     Toml::Array(a) => {
-                        p.push(format!("{what}: value has {} elements, target has {}", a.len(), t.len()));
+                        p.push(format!(
+                            "{what}: value has {} elements, target has {}",
+                            a.len(),
+                            t.len()
+                        ));
                         continue;
                     }
                     v => vec![v.clone(); t.len()],
@@ -589,33 +746,62 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                 all_targets.extend(t);
                 Signal::Constant(values)
             }
-            SourceSpec::Table { target, time, values, interpolation } => {
-                let Some(t) = targets("target", target, true, &mut p) else { continue };
+            SourceSpec::Table {
+                target,
+                time,
+                values,
+                interpolation,
+            } => {
+                let Some(t) = targets("target", target, true, &mut p) else {
+                    continue;
+                };
                 if time.is_empty() || time.len() != values.len() {
                     p.push(format!("{what}: `time` and `values` need the same, non-zero number of entries ({} and {})", time.len(), values.len()));
                     continue;
                 }
                 if let Some(k) = time.windows(2).position(|w| !(w[1] > w[0])) {
-                    p.push(format!("{what}: `time` must increase ({} then {})", time[k], time[k + 1]));
+                    p.push(format!(
+                        "{what}: `time` must increase ({} then {})",
+                        time[k],
+                        time[k + 1]
+                    ));
                     continue;
                 }
                 let mut rows = Vec::new();
                 for (k, v) in values.iter().enumerate() {
                     let row: Option<Vec<f64>> = match v {
-                        Toml::Array(a) => a.iter().map(|x| x.as_float().or(x.as_integer().map(|i| i as f64))).collect(),
-                        x => x.as_float().or(x.as_integer().map(|i| i as f64)).map(|x| vec![x]),
+                        Toml::Array(a) => a
+                            .iter()
+                            .map(|x| x.as_float().or(x.as_integer().map(|i| i as f64)))
+                            .collect(),
+                        x => x
+                            .as_float()
+                            .or(x.as_integer().map(|i| i as f64))
+                            .map(|x| vec![x]),
                     };
                     match row {
                         Some(r) if r.len() == t.len() => rows.push(r),
-                        Some(r) => p.push(format!("{what}: values[{}] has {} numbers, target has {} elements", k + 1, r.len(), t.len())),
-                        None => p.push(format!("{what}: values[{}] is not a number or an array of numbers", k + 1)),
+                        Some(r) => p.push(format!(
+                            "{what}: values[{}] has {} numbers, target has {} elements",
+                            k + 1,
+                            r.len(),
+                            t.len()
+                        )),
+                        None => p.push(format!(
+                            "{what}: values[{}] is not a number or an array of numbers",
+                            k + 1
+                        )),
                     }
                 }
                 if rows.len() != values.len() {
                     continue;
                 }
                 all_targets.extend(t);
-                Signal::Table(TableSignal { time: time.clone(), rows, interpolation: *interpolation })
+                Signal::Table(TableSignal {
+                    time: time.clone(),
+                    rows,
+                    interpolation: *interpolation,
+                })
             }
         };
         let mut slots = Vec::new();
@@ -623,10 +809,19 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
         for (i, v) in &all_targets {
             let kind = Kind::of(v.ty).expect("strings rejected");
             let index = instances[*i].writes.slot(kind, v.vr, &v.name);
-            slots.push(Slot { instance: *i, kind, index });
+            slots.push(Slot {
+                instance: *i,
+                kind,
+                index,
+            });
             target_names.push(format!("{}.{}", instances[*i].name, v.name));
         }
-        sources.push(PlannedSource { signal, targets: slots, target_names, relative_to });
+        sources.push(PlannedSource {
+            signal,
+            targets: slots,
+            target_names,
+            relative_to,
+        });
     }
 
     // --- inputs left undriven: a warning (the FMU's start value or the scenario's is used)
@@ -667,26 +862,57 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
         }
         Some(list) => {
             for (k, item) in list.iter().enumerate() {
-                let what = format!("record[{}] ({}) `{}`", k + 1, scenario.at(item), item.get_ref());
-                let (i, vars) = match VarRef::parse(item.get_ref()).and_then(|r| resolve(&instances, &r)) {
-                    Ok(x) => x,
-                    Err(e) => {
-                        p.push(format!("{what}: {e}"));
-                        continue;
-                    }
-                };
+                let what = format!(
+                    "record[{}] ({}) `{}`",
+                    k + 1,
+                    scenario.at(item),
+                    item.get_ref()
+                );
+                let (i, vars) =
+                    match VarRef::parse(item.get_ref()).and_then(|r| resolve(&instances, &r)) {
+                        Ok(x) => x,
+                        Err(e) => {
+                            p.push(format!("{what}: {e}"));
+                            continue;
+                        }
+                    };
                 for v in vars {
                     let Some(kind) = Kind::of(v.ty) else {
-                        p.push(format!("{what}: String variables cannot be recorded (`{}`)", v.name));
+                        p.push(format!(
+                            "{what}: String variables cannot be recorded (`{}`)",
+                            v.name
+                        ));
                         continue;
                     };
                     let name = format!("{}.{}", instances[i].name, v.name);
-                    let written = instances[i].writes.list(kind).iter().position(|(vr, _)| *vr == v.vr);
+                    let written = instances[i]
+                        .writes
+                        .list(kind)
+                        .iter()
+                        .position(|(vr, _)| *vr == v.vr);
                     match written {
-                        Some(index) => add(&mut columns, name, Side::Write, Slot { instance: i, kind, index }),
+                        Some(index) => add(
+                            &mut columns,
+                            name,
+                            Side::Write,
+                            Slot {
+                                instance: i,
+                                kind,
+                                index,
+                            },
+                        ),
                         None => {
                             let index = instances[i].reads.slot(kind, v.vr, &v.name);
-                            add(&mut columns, name, Side::Read, Slot { instance: i, kind, index });
+                            add(
+                                &mut columns,
+                                name,
+                                Side::Read,
+                                Slot {
+                                    instance: i,
+                                    kind,
+                                    index,
+                                },
+                            );
                         }
                     }
                 }
@@ -706,7 +932,14 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
         let v = fmu.description.variable(&name).expect("probes exist");
         if let Some(kind) = Kind::of(v.ty) {
             let index = instances[i].reads.slot(kind, v.vr, &v.name);
-            probes.push((format!("{}.{}", instances[i].name, name), Slot { instance: i, kind, index }));
+            probes.push((
+                format!("{}.{}", instances[i].name, name),
+                Slot {
+                    instance: i,
+                    kind,
+                    index,
+                },
+            ));
         }
     }
 

@@ -15,7 +15,8 @@ pub struct Recorder {
 
 impl Recorder {
     pub fn create(path: &Path, columns: &[String]) -> Result<Recorder> {
-        let file = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+        let file = std::fs::File::create(path)
+            .with_context(|| format!("cannot create {}", path.display()))?;
         let mut out = BufWriter::with_capacity(1 << 16, file);
         let mut header = String::from("\"time\"");
         for c in columns {
@@ -25,7 +26,11 @@ impl Recorder {
         }
         header.push('\n');
         out.write_all(header.as_bytes())?;
-        Ok(Recorder { out, fmt: ryu::Buffer::new(), line: String::with_capacity(64 * (columns.len() + 1)) })
+        Ok(Recorder {
+            out,
+            fmt: ryu::Buffer::new(),
+            line: String::with_capacity(64 * (columns.len() + 1)),
+        })
     }
 
     fn push(&mut self, v: f64) {
@@ -46,7 +51,9 @@ impl Recorder {
             self.push(v);
         }
         self.line.push('\n');
-        self.out.write_all(self.line.as_bytes()).context("writing results")?;
+        self.out
+            .write_all(self.line.as_bytes())
+            .context("writing results")?;
         Ok(())
     }
 

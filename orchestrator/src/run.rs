@@ -30,7 +30,11 @@ pub fn run_json(plan: &Plan) -> Json {
         .instances
         .iter()
         .map(|i| {
-            let starts: Map<String, Json> = i.starts.iter().map(|s| (s.name.clone(), s.value.to_json())).collect();
+            let starts: Map<String, Json> = i
+                .starts
+                .iter()
+                .map(|s| (s.name.clone(), s.value.to_json()))
+                .collect();
             json!({
                 "name": i.name,
                 "fmu": i.fmu.path.display().to_string(),
@@ -39,7 +43,11 @@ pub fn run_json(plan: &Plan) -> Json {
             })
         })
         .collect();
-    let connections: Vec<Json> = plan.links.iter().map(|l| json!([l.from_name, l.to_name])).collect();
+    let connections: Vec<Json> = plan
+        .links
+        .iter()
+        .map(|l| json!([l.from_name, l.to_name]))
+        .collect();
     let sources: Vec<&String> = plan.sources.iter().flat_map(|s| &s.target_names).collect();
     json!({
         "start": plan.start,
@@ -69,7 +77,11 @@ pub fn clear_pool() {
 }
 
 fn key(plan: &Plan, i: usize, mode: Mode) -> Key {
-    (std::sync::Arc::as_ptr(&plan.instances[i].fmu) as usize, plan.instances[i].name.clone(), mode)
+    (
+        std::sync::Arc::as_ptr(&plan.instances[i].fmu) as usize,
+        plan.instances[i].name.clone(),
+        mode,
+    )
 }
 
 /// Creates the slaves of `plan`; with `reuse`, takes instances kept by this thread and resets
@@ -132,7 +144,10 @@ pub fn execute(plan: &Plan, mode: Mode, out: &Path, reuse: bool) -> Result<RunRe
     } else {
         drop(slaves);
     }
-    let timing = Timing { wall_time: wall.elapsed().as_secs_f64(), loop_time: outcome.loop_seconds };
+    let timing = Timing {
+        wall_time: wall.elapsed().as_secs_f64(),
+        loop_time: outcome.loop_seconds,
+    };
     let mut m = metrics::compute(plan, &outcome.probes, timing, error.is_none());
     m["rows"] = json!(outcome.rows);
     if let Some(e) = &error {

@@ -112,7 +112,8 @@ pub struct Waypoint {
 
 impl Scenario {
     pub fn from_str(text: &str, path: &Path) -> Result<Scenario> {
-        let mut s: Scenario = toml::from_str(text).map_err(|e| anyhow::anyhow!("{e}"))
+        let mut s: Scenario = toml::from_str(text)
+            .map_err(|e| anyhow::anyhow!("{e}"))
             .with_context(|| format!("{}: not a valid scenario", path.display()))?;
         s.path = path.to_path_buf();
         s.text = text.to_string();
@@ -120,18 +121,25 @@ impl Scenario {
     }
 
     pub fn load(path: &Path) -> Result<Scenario> {
-        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read scenario {}", path.display()))?;
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read scenario {}", path.display()))?;
         Scenario::from_str(&text, path)
     }
 
     /// The directory FMU paths are relative to.
     pub fn base_dir(&self) -> PathBuf {
-        self.path.parent().map(Path::to_path_buf).unwrap_or_default()
+        self.path
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default()
     }
 
     /// `line N` of a byte offset.
     pub fn line(&self, offset: usize) -> usize {
-        self.text[..offset.min(self.text.len())].matches('\n').count() + 1
+        self.text[..offset.min(self.text.len())]
+            .matches('\n')
+            .count()
+            + 1
     }
 
     /// `file:line` of a span, for error messages.
@@ -145,7 +153,11 @@ pub fn flatten(table: &toml::Table) -> Vec<(String, toml::Value)> {
     let mut out = Vec::new();
     fn walk(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
         for (k, v) in t {
-            let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+            let key = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
             match v {
                 toml::Value::Table(inner) => walk(&key, inner, out),
                 other => out.push((key, other.clone())),
@@ -197,19 +209,30 @@ interpolation = "hold"
         let s = Scenario::from_str(TEXT, Path::new("/x/s.toml")).unwrap();
         assert_eq!(s.instances.len(), 2);
         assert_eq!(s.output, "results.csv");
-        let keys: Vec<String> = flatten(&s.instances[0].start).into_iter().map(|(k, _)| k).collect();
+        let keys: Vec<String> = flatten(&s.instances[0].start)
+            .into_iter()
+            .map(|(k, _)| k)
+            .collect();
         assert_eq!(keys, ["k", "mode", "switch.init", "q[2]", "v"]);
-        assert!(matches!(s.sources[0].get_ref(), SourceSpec::MinimumJerk { .. }));
+        assert!(matches!(
+            s.sources[0].get_ref(),
+            SourceSpec::MinimumJerk { .. }
+        ));
         assert_eq!(s.line(s.sources[1].span().start), 22);
         assert_eq!(s.base_dir(), PathBuf::from("/x"));
     }
 
     #[test]
     fn toml_errors_name_the_line() {
-        let e = Scenario::from_str("stop = 1\nstep = 0.1\nstart = [\n", Path::new("s.toml")).unwrap_err();
+        let e = Scenario::from_str("stop = 1\nstep = 0.1\nstart = [\n", Path::new("s.toml"))
+            .unwrap_err();
         let msg = format!("{e:#}");
         assert!(msg.contains("line 3") || msg.contains("3 |"), "{msg}");
-        let e = Scenario::from_str("stop = 1\nstep = 0.1\nbogus = 1\ninstances = []\n", Path::new("s.toml")).unwrap_err();
+        let e = Scenario::from_str(
+            "stop = 1\nstep = 0.1\nbogus = 1\ninstances = []\n",
+            Path::new("s.toml"),
+        )
+        .unwrap_err();
         let msg = format!("{e:#}");
         assert!(msg.contains("bogus") && msg.contains("line 3"), "{msg}");
     }

@@ -29,7 +29,8 @@ impl std::fmt::Display for Failure {
 pub type Status = std::result::Result<(), Failure>;
 
 pub trait Slave {
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status;
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>)
+    -> Status;
     fn enter_initialization_mode(&mut self) -> Status;
     fn exit_initialization_mode(&mut self) -> Status;
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status;
@@ -65,7 +66,10 @@ impl FmiSlave {
         crate::fmu_log::install();
         let instance = fmu.import.instantiate_cs(name, false, false).map_err(|e| {
             let log = crate::fmu_log::messages(name);
-            let mut msg = format!("cannot instantiate `{name}` from {}: {e}", fmu.path.display());
+            let mut msg = format!(
+                "cannot instantiate `{name}` from {}: {e}",
+                fmu.path.display()
+            );
             if !log.is_empty() {
                 msg.push_str(&format!("\nFMU log:\n{log}"));
             }
@@ -76,8 +80,18 @@ impl FmiSlave {
 }
 
 impl Slave for FmiSlave {
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
-        status(Common::setup_experiment(&mut self.instance, tolerance, start, stop))
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
+        status(Common::setup_experiment(
+            &mut self.instance,
+            tolerance,
+            start,
+            stop,
+        ))
     }
     fn enter_initialization_mode(&mut self) -> Status {
         status(Common::enter_initialization_mode(&mut self.instance))

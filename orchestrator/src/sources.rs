@@ -34,12 +34,24 @@ impl MinimumJerk {
         }
         let n = poses[0].len();
         if let Some((i, p)) = poses.iter().enumerate().find(|(_, p)| p.len() != n) {
-            return Err(format!("waypoint {} has {} pose elements, waypoint 1 has {n}", i + 1, p.len()));
+            return Err(format!(
+                "waypoint {} has {} pose elements, waypoint 1 has {n}",
+                i + 1,
+                p.len()
+            ));
         }
         if let Some(i) = times.windows(2).position(|w| !(w[1] > w[0])) {
-            return Err(format!("waypoint times must increase: t = {} then t = {}", times[i], times[i + 1]));
+            return Err(format!(
+                "waypoint times must increase: t = {} then t = {}",
+                times[i],
+                times[i + 1]
+            ));
         }
-        Ok(MinimumJerk { times, poses, offset: vec![0.0; n] })
+        Ok(MinimumJerk {
+            times,
+            poses,
+            offset: vec![0.0; n],
+        })
     }
 
     pub fn dim(&self) -> usize {
@@ -114,7 +126,11 @@ impl TableSignal {
 #[derive(Clone, Debug)]
 pub enum Signal {
     /// Writes position, then velocity and acceleration when they have targets.
-    MinimumJerk { profile: MinimumJerk, velocity: bool, acceleration: bool },
+    MinimumJerk {
+        profile: MinimumJerk,
+        velocity: bool,
+        acceleration: bool,
+    },
     Constant(Vec<f64>),
     Table(TableSignal),
 }
@@ -123,9 +139,11 @@ impl Signal {
     /// How many values [`Signal::eval`] writes.
     pub fn width(&self) -> usize {
         match self {
-            Signal::MinimumJerk { profile, velocity, acceleration } => {
-                profile.dim() * (1 + usize::from(*velocity) + usize::from(*acceleration))
-            }
+            Signal::MinimumJerk {
+                profile,
+                velocity,
+                acceleration,
+            } => profile.dim() * (1 + usize::from(*velocity) + usize::from(*acceleration)),
             Signal::Constant(v) => v.len(),
             Signal::Table(t) => t.rows[0].len(),
         }
@@ -134,7 +152,11 @@ impl Signal {
     /// The values at time `t`; `scratch` holds 3 x dim values (unused by other sources).
     pub fn eval(&self, t: f64, out: &mut [f64], scratch: &mut [f64]) {
         match self {
-            Signal::MinimumJerk { profile, velocity, acceleration } => {
+            Signal::MinimumJerk {
+                profile,
+                velocity,
+                acceleration,
+            } => {
                 let n = profile.dim();
                 let (pos, rest) = scratch.split_at_mut(n);
                 let (vel, acc) = rest.split_at_mut(n);
@@ -174,13 +196,20 @@ mod tests {
 
     #[test]
     fn minimum_jerk_hits_waypoints_with_zero_velocity_and_acceleration() {
-        let mut mj = MinimumJerk::new(vec![0.5, 1.5, 3.5], vec![vec![0.0, 1.0], vec![0.2, 1.0], vec![-0.2, 3.0]]).unwrap();
+        let mut mj = MinimumJerk::new(
+            vec![0.5, 1.5, 3.5],
+            vec![vec![0.0, 1.0], vec![0.2, 1.0], vec![-0.2, 3.0]],
+        )
+        .unwrap();
         mj.offset = vec![10.0, -1.0];
         let (mut p, mut v, mut a) = ([0.0; 2], [0.0; 2], [0.0; 2]);
         for (k, &t) in mj.times.clone().iter().enumerate() {
             mj.eval(t, &mut p, &mut v, &mut a);
             for i in 0..2 {
-                assert!(close(p[i], mj.offset[i] + mj.poses[k][i]), "t={t} i={i}: {p:?}");
+                assert!(
+                    close(p[i], mj.offset[i] + mj.poses[k][i]),
+                    "t={t} i={i}: {p:?}"
+                );
                 assert!(close(v[i], 0.0) && close(a[i], 0.0), "t={t}: {v:?} {a:?}");
             }
             // Just inside the neighbouring segments the profile is continuous.
@@ -234,7 +263,11 @@ mod tests {
 
     #[test]
     fn tables_interpolate_or_hold() {
-        let mut t = TableSignal { time: vec![0.0, 1.0, 2.0], rows: vec![vec![0.0], vec![2.0], vec![1.0]], interpolation: Interpolation::Linear };
+        let mut t = TableSignal {
+            time: vec![0.0, 1.0, 2.0],
+            rows: vec![vec![0.0], vec![2.0], vec![1.0]],
+            interpolation: Interpolation::Linear,
+        };
         let mut o = [0.0];
         t.eval(0.5, &mut o);
         assert_eq!(o, [1.0]);

@@ -34,42 +34,69 @@ fn first_order_matches_its_closed_form_and_files_have_their_shape() {
     let dir = tempdir();
     let scenario = write_scenario(dir.path(), "lag.toml", LAG);
     let out = dir.path().join("out");
-    let o = cosim(&["run", scenario.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let o = cosim(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 
     let (header, rows) = read_csv(&out.join("results.csv"));
     assert_eq!(header, ["time", "lag.y", "lag2.u", "lag.u"]);
     assert_eq!(rows.len(), 201);
     let raw = std::fs::read_to_string(out.join("results.csv")).unwrap();
-    assert!(raw.starts_with("\"time\",\"lag.y\",\"lag2.u\",\"lag.u\"\n"), "{raw:.80}");
+    assert!(
+        raw.starts_with("\"time\",\"lag.y\",\"lag2.u\",\"lag.u\"\n"),
+        "{raw:.80}"
+    );
     let (k, u, t_const, y0) = (2.0_f64, 1.5_f64, 0.5_f64, 1.0_f64);
     for (i, row) in rows.iter().enumerate() {
         let t = i as f64 * 0.01;
         assert_eq!(row[0], t, "time column is start + k * step");
         let y = k * u + (y0 - k * u) * (-t / t_const).exp();
         assert!((row[1] - y).abs() < 1e-12, "row {i}: {} vs {y}", row[1]);
-        assert_eq!(row[2], row[1], "the connection copies y to lag2.u at the same point");
+        assert_eq!(
+            row[2], row[1],
+            "the connection copies y to lag2.u at the same point"
+        );
         assert_eq!(row[3], 1.5);
     }
 
-    let run: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    let run: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
     let keys: Vec<&String> = run.as_object().unwrap().keys().collect();
     assert_eq!(keys.len(), 6, "{keys:?}");
-    assert_eq!((run["start"].as_f64(), run["stop"].as_f64(), run["step"].as_f64()), (Some(0.0), Some(2.0), Some(0.01)));
+    assert_eq!(
+        (
+            run["start"].as_f64(),
+            run["stop"].as_f64(),
+            run["step"].as_f64()
+        ),
+        (Some(0.0), Some(2.0), Some(0.01))
+    );
     let inst = &run["instances"][0];
     assert_eq!(inst["name"], "lag");
     assert!(std::path::Path::new(inst["fmu"].as_str().unwrap()).is_absolute());
     assert!(inst["guid"].as_str().unwrap().len() > 10);
-    assert_eq!(inst["start_values"]["method"], 1, "enumerations as integers");
+    assert_eq!(
+        inst["start_values"]["method"], 1,
+        "enumerations as integers"
+    );
     assert_eq!(inst["start_values"]["k"], 2.0);
     assert_eq!(inst.as_object().unwrap().len(), 4);
     assert_eq!(run["connections"], serde_json::json!([["lag.y", "lag2.u"]]));
     assert_eq!(run["sources"], serde_json::json!(["lag.u"]));
 
-    let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(m["completed"], true);
     assert_eq!(m["rows"], 201);
-    assert!(m["rms_p"][0].is_null() && m["force_overshoot"].is_null() && m["torque_rate_saturations"].is_null());
+    assert!(
+        m["rms_p"][0].is_null()
+            && m["force_overshoot"].is_null()
+            && m["torque_rate_saturations"].is_null()
+    );
     assert!(m["wall_time"].as_f64().unwrap() > 0.0);
     assert!(m["real_time_factor"].as_f64().unwrap() > 0.0);
 }
@@ -98,17 +125,29 @@ values = [1.0, 5.0]
 "#,
     );
     let out = dir.path().join("out");
-    let o = cosim(&["run", scenario.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let o = cosim(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("instance `lag`") && err.contains("fmi2Discard") && err.contains("t = 0.5"), "{err}");
-    assert!(err.contains("exceeds u_max"), "the FMU's log is reported: {err}");
+    assert!(
+        err.contains("instance `lag`") && err.contains("fmi2Discard") && err.contains("t = 0.5"),
+        "{err}"
+    );
+    assert!(
+        err.contains("exceeds u_max"),
+        "the FMU's log is reported: {err}"
+    );
     let (header, rows) = read_csv(&out.join("results.csv"));
     assert_eq!(header, ["time", "lag.y", "lag.steps", "lag.u"]);
     assert_eq!(rows.len(), 6, "rows t = 0 .. 0.5 are kept");
     assert_eq!(rows[5][3], 5.0);
     assert_eq!(rows[5][2], 5.0, "five steps completed");
-    let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(m["completed"], false);
     assert!(m["error"].as_str().unwrap().contains("fmi2Discard"));
 }
@@ -120,18 +159,33 @@ fn check_and_info_describe_without_running() {
     let o = cosim(&["check", scenario.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
-    assert!(text.contains("ok (2 instances, 1 connections, 1 source-driven inputs"), "{text}");
+    assert!(
+        text.contains("ok (2 instances, 1 connections, 1 source-driven inputs"),
+        "{text}"
+    );
     let warn = String::from_utf8_lossy(&o.stderr);
-    assert!(warn.contains("differs from the FMU's DefaultExperiment stepSize"), "{warn}");
+    assert!(!warn.contains("warning"), "every input is driven: {warn}");
 
     let fmu = example_fmu();
     let o = cosim(&["info", fmu.to_str().unwrap()]);
     assert!(o.status.success());
     let text = String::from_utf8_lossy(&o.stdout);
-    for needle in ["FirstOrder", "canHandleVariableCommunicationStepSize", "step 0.01", "method", "exact (1)", "Method"] {
+    for needle in [
+        "FirstOrder",
+        "canHandleVariableCommunicationStepSize",
+        "step 0.01",
+        "method",
+        "exact (1)",
+        "Method",
+    ] {
         assert!(text.contains(needle), "{needle} missing in:\n{text}");
     }
-    for args in [vec!["--help"], vec!["run", "--help"], vec!["sweep", "--help"], vec!["merge", "--help"]] {
+    for args in [
+        vec!["--help"],
+        vec!["run", "--help"],
+        vec!["sweep", "--help"],
+        vec!["merge", "--help"],
+    ] {
         assert!(cosim(&args).status.success());
     }
     assert!(!cosim(&["run"]).status.success());

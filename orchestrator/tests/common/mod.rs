@@ -10,26 +10,40 @@ use std::sync::OnceLock;
 /// `target/<profile>/`, from this test executable's path (`target/<profile>/deps/<test>`).
 fn profile_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
-    exe.parent().and_then(|d| d.parent()).expect("target/<profile>/deps/<test>").to_path_buf()
+    exe.parent()
+        .and_then(|d| d.parent())
+        .expect("target/<profile>/deps/<test>")
+        .to_path_buf()
 }
 
 /// The example's library: built by `cargo test --workspace` (examples of every package);
 /// with `cargo test -p orchestrator` alone it is built here, once.
 fn example_library() -> PathBuf {
     let profile = profile_dir();
-    let lib = profile
-        .join("examples")
-        .join(format!("{}first_order{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX));
+    let lib = profile.join("examples").join(format!(
+        "{}first_order{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ));
     if !lib.exists() {
         let target = profile.parent().expect("target dir").to_path_buf();
         let mut cmd = Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
         cmd.current_dir(env!("CARGO_MANIFEST_DIR"))
-            .args(["build", "--quiet", "-p", "fmi2-slave", "--example", "first_order"])
+            .args([
+                "build",
+                "--quiet",
+                "-p",
+                "fmi2-slave",
+                "--example",
+                "first_order",
+            ])
             .env("CARGO_TARGET_DIR", &target);
         if profile.file_name().is_some_and(|n| n == "release") {
             cmd.arg("--release");
         }
-        let status = cmd.status().expect("running cargo build for the example FMU");
+        let status = cmd
+            .status()
+            .expect("running cargo build for the example FMU");
         assert!(status.success(), "building the example FMU failed");
     }
     assert!(lib.exists(), "{} was not built", lib.display());
@@ -41,7 +55,8 @@ pub fn example_fmu() -> PathBuf {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {
         let dir = std::env::temp_dir().join(format!("cosim-test-fmu-{}", std::process::id()));
-        let (path, _) = fmi2_slave::pack::write_fmu(&example_library(), &dir).expect("packing the example");
+        let (path, _) =
+            fmi2_slave::pack::write_fmu(&example_library(), &dir).expect("packing the example");
         path
     })
     .clone()
@@ -76,7 +91,8 @@ pub fn rewrite_fmu(dest: &Path, f: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>) ->
         let mut bytes = Vec::new();
         e.read_to_end(&mut bytes).unwrap();
         if let Some(b) = f(&name, bytes) {
-            zout.start_file(name.as_str(), zip::write::SimpleFileOptions::default()).unwrap();
+            zout.start_file(name.as_str(), zip::write::SimpleFileOptions::default())
+                .unwrap();
             zout.write_all(&b).unwrap();
         }
     }
@@ -86,14 +102,24 @@ pub fn rewrite_fmu(dest: &Path, f: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>) ->
 
 /// Runs the built `cosim` binary.
 pub fn cosim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_cosim")).args(args).output().expect("running cosim")
+    Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(args)
+        .output()
+        .expect("running cosim")
 }
 
 /// Reads a results.csv: header names (quotes stripped) and rows of numbers.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(|h| h.trim_matches('"').to_string()).collect();
-    let rows = lines.map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect()).collect();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|h| h.trim_matches('"').to_string())
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect())
+        .collect();
     (header, rows)
 }

@@ -1,0 +1,324 @@
+//! Validation before the first step: every kind of error, each message naming the scenario
+//! key or line.
+
+mod common;
+
+use std::path::Path;
+
+use common::*;
+use orchestrator::{plan, scenario::Scenario};
+
+const HEAD: &str = "stop = 1.0\nstep = 0.005\n";
+
+/// Validates `body` (appended to a header) with instances `a` and `b` of `fmu_a` / the
+/// example; returns the error text, or the warnings when it is valid.
+fn check_with(dir: &Path, fmu_a: &Path, top: &str, body: &str) -> Result<Vec<String>, String> {
+    let text = format!(
+        "{HEAD}{top}\n[[instances]]\nname = \"a\"\nfmu = \"{}\"\n{body}\n[[instances]]\nname = \"b\"\nfmu = \"{}\"\n",
+        fmu_a.display(),
+        example_fmu().display()
+    );
+    let path = dir.join("s.toml");
+    std::fs::write(&path, &text).unwrap();
+    let s = Scenario::load(&path).map_err(|e| format!("{e:#}"))?;
+    let fmus = plan::load_fmus(&s).map_err(|e| format!("{e:#}"))?;
+    plan::build(&s, &fmus, &[])
+        .map(|p| p.warnings)
+        .map_err(|e| format!("{e:#}"))
+}
+
+fn check(top: &str, body: &str) -> Result<Vec<String>, String> {
+    let dir = tempdir();
+    check_with(dir.path(), &example_fmu(), top, body)
+}
+
+fn fails(top: &str, body: &str, needles: &[&str]) {
+    let e = check(top, body).expect_err("should fail validation");
+    for n in needles {
+        assert!(e.contains(n), "`{n}` missing in:\n{e}");
+    }
+}
+
+#[test]
+fn a_valid_scenario_warns_about_undriven_inputs_once_per_instance() {
+    let w = check("connections = [\"a.y -> b.u\"]", "").unwrap();
+    assert_eq!(
+        w.iter()
+            .filter(|w| w.contains("driven by no connection"))
+            .count(),
+        1,
+        "{w:?}"
+    );
+    assert!(
+        w.iter()
+            .any(|w| w.contains("instance `a`") && w.contains(": u")),
+        "{w:?}"
+    );
+    // A start value counts as driving an input.
+    let w = check("connections = [\"a.y -> b.u\"]", "start.u = 1.0").unwrap();
+    assert!(
+        !w.iter().any(|w| w.contains("driven by no connection")),
+        "{w:?}"
+    );
+}
+
+#[test]
+fn unknown_instances_and_variables() {
+    fails(
+        "connections = [\"nope.y -> b.u\"]",
+        "",
+        &["connections[1] (", "s.toml:3", "no instance `nope`"],
+    );
+    fails(
+        "connections = [\"a.zz -> b.u\"]",
+        "",
+        &["connections[1]", "no variable `zz`", "instance `a`"],
+    );
+    fails(
+        "connections = [\"a.y b.u\"]",
+        "",
+        &[
+            "connections[1]",
+            "expected `instance.output -> instance.input`",
+        ],
+    );
+    fails(
+        "record = [\"a.nothing\"]",
+        "",
+        &["record[1]", "no variable `nothing`"],
+    );
+}
+
+#[test]
+fn causality_type_and_length_mismatches() {
+    fails(
+        "connections = [\"a.u -> b.u\"]",
+        "",
+        &["connections[1]", "`a.u` is an input, not an output"],
+    );
+    fails(
+        "connections = [\"a.y -> b.y\"]",
+        "",
+        &["`b.y` is an output, not an input"],
+    );
+    fails(
+        "connections = [\"a.steps -> b.u\"]",
+        "",
+        &["type mismatch", "`a.steps` is Integer", "`b.u` is Real"],
+    );
+    fails(
+        "connections = [\"a.e[1..2] -> b.u\"]",
+        "",
+        &["different lengths (2 and 1 elements)"],
+    );
+    fails(
+        "connections = [\"a.e -> b.u\"]",
+        "",
+        &["different lengths (2 and 1 elements)"],
+    );
+    fails(
+        "connections = [\"a.e[1..3] -> b.u\"]",
+        "",
+        &["no variable `e[3]`"],
+    );
+}
+
+#[test]
+fn inputs_driven_twice() {
+    fails(
+        "connections = [\"a.y -> b.u\", \"b.y -> b.u\"]",
+        "",
+        &[
+            "connections[2]",
+            "`b.u` is driven twice (also by connections[1])",
+        ],
+    );
+    let src = "[[sources]]\ntype = \"constant\"\ntarget = \"b.u\"\nvalue = 1.0\n";
+    let e = check(&format!("connections = [\"a.y -> b.u\"]\n{src}"), "").expect_err("driven twice");
+    assert!(
+        e.contains("sources[1] (") && e.contains("driven twice (also by connections[1])"),
+        "{e}"
+    );
+}
+
+#[test]
+fn sources_drive_inputs_of_the_right_type() {
+    let src = |target: &str, value: &str| {
+        format!("[[sources]]\ntype = \"constant\"\ntarget = \"{target}\"\nvalue = {value}\n")
+    };
+    fails(
+        &src("a.y", "1.0"),
+        "",
+        &[
+            "sources[1] (",
+            "s.toml:3",
+            "`a.y` is an output; a source drives inputs",
+        ],
+    );
+    fails(
+        &src("a.u", "\"x\""),
+        "",
+        &[
+            "sources[1]",
+            "`u` is a Real variable, the value is a TOML string",
+        ],
+    );
+    let mj = "[[sources]]\ntype = \"minimum_jerk\"\nposition = \"a.u\"\nrelative_to = \"b.e[1..2]\"\nwaypoints = [{ t = 0, pose = [0] }, { t = 1, pose = [1] }]\n";
+    fails(
+        mj,
+        "",
+        &[
+            "sources[1]",
+            "relative_to = \"b.e[1..2]\" has 2 elements, position has 1",
+        ],
+    );
+    let mj = "[[sources]]\ntype = \"minimum_jerk\"\nposition = \"a.u\"\nwaypoints = [{ t = 0, pose = [0, 1] }]\n";
+    fails(mj, "", &["waypoints have 2 pose elements, position has 1"]);
+    let table = "[[sources]]\ntype = \"table\"\ntarget = \"a.u\"\ntime = [0, 1]\nvalues = [1]\n";
+    fails(
+        table,
+        "",
+        &["sources[1]", "`time` and `values` need the same"],
+    );
+}
+
+#[test]
+fn start_values_must_be_settable_and_well_typed() {
+    fails(
+        "",
+        "start.y = 1.0",
+        &[
+            "instances[1] (`a`).start.\"y\"",
+            "cannot be given a start value",
+            "initial = calculated",
+        ],
+    );
+    fails(
+        "",
+        "start.method = \"rk4\"",
+        &[
+            "start.\"method\"",
+            "`rk4` is not an item of enumeration Method",
+            "exact (1), euler (2)",
+        ],
+    );
+    fails(
+        "",
+        "start.method = 7",
+        &["7 is not a value of enumeration Method"],
+    );
+    fails(
+        "",
+        "start.substeps = 1.5",
+        &[
+            "start.\"substeps\"",
+            "`substeps` is a Integer variable, the value is a TOML float",
+        ],
+    );
+    fails("", "start.active = 1", &["`active` is a Boolean variable"]);
+    fails(
+        "",
+        "start.e = [1.0]",
+        &["`e` has 2 elements (e[1]..e[2]), the array has 1 values"],
+    );
+    fails(
+        "",
+        "start.k = [1.0, 2.0]",
+        &["`k` is a scalar; give one value, not an array"],
+    );
+    fails(
+        "",
+        "start.nope = 1.0",
+        &["start.\"nope\"", "no variable `nope`"],
+    );
+    // Valid: an array filling a vector's elements is not possible for outputs, but a string,
+    // an enumeration by item name, an integer, a boolean are.
+    check(
+        "",
+        "start = { label = \"x\", method = \"euler\", substeps = 3, active = false, y0 = 2 }",
+    )
+    .unwrap();
+}
+
+#[test]
+fn time_grid_and_step_size() {
+    let dir = tempdir();
+    let e = std::fs::write(
+        dir.path().join("s.toml"),
+        "stop = 1.0\nstep = 0.3\ninstances = []\n",
+    );
+    e.unwrap();
+    let s = Scenario::load(&dir.path().join("s.toml")).unwrap();
+    let err = format!("{:#}", plan::build(&s, &[], &[]).unwrap_err());
+    assert!(
+        err.contains("not a whole number of steps") && err.contains("no [[instances]]"),
+        "{err}"
+    );
+
+    // An FMU that cannot handle variable step sizes: the step must be its stepSize.
+    let fixed = rewrite_fmu(&dir.path().join("Fixed.fmu"), |name, bytes| {
+        if name == "modelDescription.xml" {
+            let xml = String::from_utf8(bytes).unwrap();
+            assert!(xml.contains("canHandleVariableCommunicationStepSize=\"true\""));
+            Some(
+                xml.replace(
+                    "canHandleVariableCommunicationStepSize=\"true\"",
+                    "canHandleVariableCommunicationStepSize=\"false\"",
+                )
+                .into_bytes(),
+            )
+        } else {
+            Some(bytes)
+        }
+    });
+    let e = check_with(dir.path(), &fixed, "", "").unwrap_err();
+    assert!(
+        e.contains("instances[1] (`a`)")
+            && e.contains("differs from the FMU's DefaultExperiment stepSize = 0.01"),
+        "{e}"
+    );
+    // With a variable-step FMU the difference is only a warning.
+    let w = check("", "").unwrap();
+    assert!(w.iter().any(|w| w.contains("stepSize = 0.01")), "{w:?}");
+}
+
+#[test]
+fn unit_mismatch() {
+    let dir = tempdir();
+    // y declared in seconds: connecting it to an input in "1" is a unit error.
+    let seconds = rewrite_fmu(&dir.path().join("Seconds.fmu"), |name, bytes| {
+        if name != "modelDescription.xml" {
+            return Some(bytes);
+        }
+        let xml = String::from_utf8(bytes).unwrap();
+        let start = xml.find("name=\"y\"").expect("variable y");
+        let (head, tail) = xml.split_at(start);
+        Some(format!("{head}{}", tail.replacen("unit=\"1\"", "unit=\"s\"", 1)).into_bytes())
+    });
+    let e = check_with(dir.path(), &seconds, "connections = [\"a.y -> b.u\"]", "").unwrap_err();
+    assert!(
+        e.contains("connections[1]") && e.contains("unit mismatch: `a.y` is in s, `b.u` is in 1"),
+        "{e}"
+    );
+}
+
+#[test]
+fn toml_errors_name_the_line_and_unknown_keys() {
+    let dir = tempdir();
+    let p = write_scenario(
+        dir.path(),
+        "bad.toml",
+        "stop = 1.0\nstep = 0.01\n[[instances]]\nname = \"a\"\nfmu = \"{FMU}\"\nstrat = { k = 1 }\n",
+    );
+    let e = format!("{:#}", Scenario::load(&p).unwrap_err());
+    assert!(
+        e.contains("line 6") && e.contains("unknown field `strat`"),
+        "{e}"
+    );
+    let p = write_scenario(dir.path(), "bad2.toml", "stop = 1.0\nstep = = 0.01\n");
+    let e = format!("{:#}", Scenario::load(&p).unwrap_err());
+    assert!(e.contains("line 2"), "{e}");
+    let o = cosim(&["check", p.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("line 2"));
+}
