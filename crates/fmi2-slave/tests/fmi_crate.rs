@@ -16,7 +16,11 @@ use fmi::traits::{FmiImport, FmiStatus};
 fn import() -> &'static Fmi2Import {
     static IMPORT: OnceLock<Fmi2Import> = OnceLock::new();
     IMPORT.get_or_init(|| {
-        fmi::import::from_path(common::example_fmu("fmi-crate")).expect("import the example FMU")
+        let fmu = common::example_fmu("fmi-crate");
+        let import = fmi::import::from_path(&fmu).expect("import the example FMU");
+        // The importer extracted the archive into its own temporary folder.
+        std::fs::remove_dir_all(fmu.parent().unwrap()).unwrap();
+        import
     })
 }
 
