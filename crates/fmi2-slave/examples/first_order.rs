@@ -123,11 +123,15 @@ impl Model for FirstOrder {
         }
     }
 
-    fn exit_initialization(&mut self, _experiment: &Experiment) -> Result<(), ModelError> {
+    fn initial_outputs(&mut self, _experiment: &Experiment) -> Result<(), ModelError> {
         self.y = self.y0;
         self.steps = 0;
         self.outputs();
         Ok(())
+    }
+
+    fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), ModelError> {
+        self.initial_outputs(experiment)
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), StepError> {

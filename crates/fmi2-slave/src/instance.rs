@@ -43,6 +43,8 @@ pub struct Instance<M: Model> {
     pub(crate) last_step: Status,
     /// Tunable parameters were set since the last step.
     pub(crate) parameters_dirty: bool,
+    /// Values were set in initialization mode since the initial outputs were last computed.
+    initial_dirty: bool,
     /// Keeps the strings returned by `fmi2GetString` alive until the next call.
     strings: Vec<CString>,
 }
@@ -80,6 +82,7 @@ impl<M: Model> Instance<M> {
             terminate_requested: false,
             last_step: Status::Ok,
             parameters_dirty: false,
+            initial_dirty: false,
             strings: Vec::new(),
         })
     }
@@ -113,13 +116,34 @@ impl<M: Model> Instance<M> {
     }
 
     fn after_set(&mut self, i: usize) {
+        if self.state == State::InitializationMode {
+            self.initial_dirty = true;
+        }
         if self.state == State::StepComplete && self.table.vars[i].causality == Causality::Parameter
         {
             self.parameters_dirty = true;
         }
     }
 
+    /// In initialization mode, the outputs follow the values set so far (section 4.2.4:
+    /// initial unknowns can be inquired in initialization mode).
+    fn refresh_initial(&mut self, function: &str) -> Result<(), String> {
+        if self.state == State::InitializationMode && self.initial_dirty {
+            let experiment = Experiment {
+                start_time: self.start_time,
+                stop_time: self.stop_time,
+                tolerance: self.tolerance,
+            };
+            self.model
+                .initial_outputs(&experiment)
+                .map_err(|e| format!("{function}: {e}"))?;
+            self.initial_dirty = false;
+        }
+        Ok(())
+    }
+
     pub(crate) fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, String> {
+        self.refresh_initial("fmi2GetReal")?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let i = self.var("fmi2GetReal", *vr, &[Type::Real])?;
             let v = &self.table.vars[i];
@@ -131,6 +155,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, String> {
+        self.refresh_initial("fmi2GetInteger")?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let i = self.var("fmi2GetInteger", *vr, &[Type::Integer, Type::Enumeration])?;
             let v = &self.table.vars[i];
@@ -144,6 +169,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, String> {
+        self.refresh_initial("fmi2GetBoolean")?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let i = self.var("fmi2GetBoolean", *vr, &[Type::Boolean])?;
             let v = &self.table.vars[i];
@@ -156,6 +182,7 @@ impl<M: Model> Instance<M> {
 
     /// Returns the strings; they stay valid until the next `fmi2GetString`.
     pub(crate) fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], String> {
+        self.refresh_initial("fmi2GetString")?;
         let mut strings = Vec::with_capacity(vrs.len());
         for vr in vrs {
             let i = self.var("fmi2GetString", *vr, &[Type::String])?;
@@ -313,6 +340,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn enter_initialization_mode(&mut self) -> Result<Status, String> {
+        self.initial_dirty = true;
         self.state = State::InitializationMode;
         Ok(Status::Ok)
     }

@@ -98,6 +98,13 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + Sized + 'static {
     /// the outputs at the start time.
     fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), ModelError>;
 
+    /// Initialization mode: compute the outputs (the initial unknowns) from the parameters and
+    /// inputs set so far, for an `fmi2Get*` before `fmi2ExitInitializationMode`. Called
+    /// lazily, once after each batch of sets. The default leaves the outputs as they are.
+    fn initial_outputs(&mut self, _experiment: &Experiment) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     /// Called before the next step after tunable parameters were set between steps.
     fn parameters_changed(&mut self) -> Result<(), ModelError> {
         Ok(())

@@ -392,3 +392,20 @@ fn reset_restores_start_values() {
     );
     lib.free(c);
 }
+
+#[test]
+fn outputs_follow_sets_in_initialization_mode() {
+    let lib = Lib::load();
+    let log = Log::default();
+    let c = lib.instantiate(&log, false);
+    assert_eq!(lib.set_real(c, &[vr::Y0, vr::U], &[0.7, 0.1]), OK);
+    assert_eq!(lib.setup(c, 0.0, None), OK);
+    assert_eq!(lib.enter_init(c), OK);
+    let mut v = [0.0; 2];
+    assert_eq!(lib.get_real(c, &[vr::Y, vr::E1], &mut v), OK);
+    assert_eq!(v, [0.7, 2.0 * 0.1 - 0.7]);
+    assert_eq!(lib.set_real(c, &[vr::Y0], &[0.9]), OK);
+    assert_eq!(lib.get_real(c, &[vr::Y], &mut v[..1]), OK);
+    assert_eq!(v[0], 0.9);
+    lib.free(c);
+}
