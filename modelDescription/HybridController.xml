@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="HybridController"
-  guid="{38219d02-53f1-8a46-acc6-e2d714406e7f}"
+  guid="{a64068b4-4602-8975-b1c6-6db4dbce2542}"
   description="Hybrid impedance/admittance switching controller with force continuity, inertia-adaptive period and stiffness-adaptive duty cycle (Formenti, Bucca, Shahid, Piga, Roveda 2022, after Ott et al. 2015)"
   author="hybrid-fmi contributors"
   version="0.1.0"
@@ -1127,194 +1127,218 @@
       <Real unit="N.m/rad" start="320.0"/>
     </ScalarVariable>
     <!-- 248 -->
-    <ScalarVariable name="n.stiffness" valueReference="471" description="stiffness used by the n law" causality="parameter" variability="tunable">
-      <Enumeration declaredType="NStiffness" start="1"/>
+    <ScalarVariable name="switch.dofs[1]" valueReference="475" description="DoFs that switch; the others stay in impedance (default: the translations; the rotations with the paper&apos;s gains are unstable in admittance)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 249 -->
-    <ScalarVariable name="robot.mode" valueReference="481" description="joint-space Panda or Cartesian point" causality="parameter" variability="fixed">
-      <Enumeration declaredType="RobotMode" start="1"/>
+    <ScalarVariable name="switch.dofs[2]" valueReference="476" description="DoFs that switch; the others stay in impedance (default: the translations; the rotations with the paper&apos;s gains are unstable in admittance)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 250 -->
-    <ScalarVariable name="output.gravity" valueReference="482" description="tau includes g(q) (eq. 3); false for a Franka-like plant that adds it" causality="parameter" variability="tunable">
+    <ScalarVariable name="switch.dofs[3]" valueReference="477" description="DoFs that switch; the others stay in impedance (default: the translations; the rotations with the paper&apos;s gains are unstable in admittance)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 251 -->
+    <ScalarVariable name="switch.dofs[4]" valueReference="478" description="DoFs that switch; the others stay in impedance (default: the translations; the rotations with the paper&apos;s gains are unstable in admittance)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 252 -->
+    <ScalarVariable name="switch.dofs[5]" valueReference="479" description="DoFs that switch; the others stay in impedance (default: the translations; the rotations with the paper&apos;s gains are unstable in admittance)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 253 -->
+    <ScalarVariable name="switch.dofs[6]" valueReference="480" description="DoFs that switch; the others stay in impedance (default: the translations; the rotations with the paper&apos;s gains are unstable in admittance)" causality="parameter" variability="tunable">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 254 -->
+    <ScalarVariable name="n.stiffness" valueReference="471" description="stiffness used by the n law" causality="parameter" variability="tunable">
+      <Enumeration declaredType="NStiffness" start="1"/>
+    </ScalarVariable>
+    <!-- 255 -->
+    <ScalarVariable name="robot.mode" valueReference="481" description="joint-space Panda or Cartesian point" causality="parameter" variability="fixed">
+      <Enumeration declaredType="RobotMode" start="1"/>
+    </ScalarVariable>
+    <!-- 256 -->
+    <ScalarVariable name="output.gravity" valueReference="482" description="tau includes g(q) (eq. 3); false for a Franka-like plant that adds it" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 257 -->
     <ScalarVariable name="tau.max[1]" valueReference="491" description="torque saturation (Panda: 87, 87, 87, 87, 12, 12, 12)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="87.0"/>
     </ScalarVariable>
-    <!-- 252 -->
+    <!-- 258 -->
     <ScalarVariable name="tau.max[2]" valueReference="492" description="torque saturation (Panda: 87, 87, 87, 87, 12, 12, 12)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="87.0"/>
     </ScalarVariable>
-    <!-- 253 -->
+    <!-- 259 -->
     <ScalarVariable name="tau.max[3]" valueReference="493" description="torque saturation (Panda: 87, 87, 87, 87, 12, 12, 12)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="87.0"/>
     </ScalarVariable>
-    <!-- 254 -->
+    <!-- 260 -->
     <ScalarVariable name="tau.max[4]" valueReference="494" description="torque saturation (Panda: 87, 87, 87, 87, 12, 12, 12)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="87.0"/>
     </ScalarVariable>
-    <!-- 255 -->
+    <!-- 261 -->
     <ScalarVariable name="tau.max[5]" valueReference="495" description="torque saturation (Panda: 87, 87, 87, 87, 12, 12, 12)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="12.0"/>
     </ScalarVariable>
-    <!-- 256 -->
+    <!-- 262 -->
     <ScalarVariable name="tau.max[6]" valueReference="496" description="torque saturation (Panda: 87, 87, 87, 87, 12, 12, 12)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="12.0"/>
     </ScalarVariable>
-    <!-- 257 -->
+    <!-- 263 -->
     <ScalarVariable name="tau.max[7]" valueReference="497" description="torque saturation (Panda: 87, 87, 87, 87, 12, 12, 12)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="12.0"/>
     </ScalarVariable>
-    <!-- 258 -->
+    <!-- 264 -->
     <ScalarVariable name="tau.rate_max" valueReference="498" description="torque-rate limit against the previous command (Panda: 1000)" causality="parameter" variability="tunable">
       <Real unit="N.m/s" min="1e-9" start="1000.0"/>
     </ScalarVariable>
-    <!-- 259 -->
+    <!-- 265 -->
     <ScalarVariable name="q_ns[1]" valueReference="501" description="null-space posture (default: the Franka ready pose)" causality="parameter" variability="tunable">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- 260 -->
+    <!-- 266 -->
     <ScalarVariable name="q_ns[2]" valueReference="502" description="null-space posture (default: the Franka ready pose)" causality="parameter" variability="tunable">
       <Real unit="rad" start="-0.7853981633974483"/>
     </ScalarVariable>
-    <!-- 261 -->
+    <!-- 267 -->
     <ScalarVariable name="q_ns[3]" valueReference="503" description="null-space posture (default: the Franka ready pose)" causality="parameter" variability="tunable">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- 262 -->
+    <!-- 268 -->
     <ScalarVariable name="q_ns[4]" valueReference="504" description="null-space posture (default: the Franka ready pose)" causality="parameter" variability="tunable">
       <Real unit="rad" start="-2.356194490192345"/>
     </ScalarVariable>
-    <!-- 263 -->
+    <!-- 269 -->
     <ScalarVariable name="q_ns[5]" valueReference="505" description="null-space posture (default: the Franka ready pose)" causality="parameter" variability="tunable">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- 264 -->
+    <!-- 270 -->
     <ScalarVariable name="q_ns[6]" valueReference="506" description="null-space posture (default: the Franka ready pose)" causality="parameter" variability="tunable">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- 265 -->
+    <!-- 271 -->
     <ScalarVariable name="q_ns[7]" valueReference="507" description="null-space posture (default: the Franka ready pose)" causality="parameter" variability="tunable">
       <Real unit="rad" start="0.7853981633974483"/>
     </ScalarVariable>
-    <!-- 266 -->
+    <!-- 272 -->
     <ScalarVariable name="nullspace.K" valueReference="511" description="null-space posture stiffness" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- 267 -->
+    <!-- 273 -->
     <ScalarVariable name="nullspace.D" valueReference="512" description="null-space posture damping" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" min="0.0" start="6.324555320336759"/>
     </ScalarVariable>
-    <!-- 268 -->
+    <!-- 274 -->
     <ScalarVariable name="cartesian.inertia" valueReference="521" description="Cartesian inertia Mx: eq. 5 or dynamically consistent" causality="parameter" variability="fixed">
       <Enumeration declaredType="CartesianInertia" start="1"/>
     </ScalarVariable>
-    <!-- 269 -->
+    <!-- 275 -->
     <ScalarVariable name="jdot.compensation" valueReference="522" description="subtract Mx J&apos; q&apos; in eq. 4 for the exact target dynamics (panda mode)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 270 -->
+    <!-- 276 -->
     <ScalarVariable name="deriv.cutoff" valueReference="523" description="first-order low-pass on the backward differences x&apos;&apos; and F_IMP&apos; (0 = off)" causality="parameter" variability="tunable">
       <Real unit="Hz" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 271 -->
+    <!-- 277 -->
     <ScalarVariable name="gain.filter_tau" valueReference="524" description="time constant with which tuned gains take effect, for bump-free tuning (0 = at once)" causality="parameter" variability="tunable">
       <Real unit="s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- 272 -->
+    <!-- 278 -->
     <ScalarVariable name="est.lambda" valueReference="531" description="RLS forgetting factor" causality="parameter" variability="tunable">
       <Real unit="1" min="1e-9" max="1.0" start="0.999"/>
     </ScalarVariable>
-    <!-- 273 -->
+    <!-- 279 -->
     <ScalarVariable name="est.f_on[1]" valueReference="541" description="|F_ext| above which a DoF is in contact" causality="parameter" variability="tunable">
       <Real unit="N" min="1e-9" start="2.0"/>
     </ScalarVariable>
-    <!-- 274 -->
+    <!-- 280 -->
     <ScalarVariable name="est.f_on[2]" valueReference="542" description="|F_ext| above which a DoF is in contact" causality="parameter" variability="tunable">
       <Real unit="N" min="1e-9" start="2.0"/>
     </ScalarVariable>
-    <!-- 275 -->
+    <!-- 281 -->
     <ScalarVariable name="est.f_on[3]" valueReference="543" description="|F_ext| above which a DoF is in contact" causality="parameter" variability="tunable">
       <Real unit="N" min="1e-9" start="2.0"/>
     </ScalarVariable>
-    <!-- 276 -->
+    <!-- 282 -->
     <ScalarVariable name="est.f_on[4]" valueReference="544" description="|F_ext| above which a DoF is in contact" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="0.2"/>
     </ScalarVariable>
-    <!-- 277 -->
+    <!-- 283 -->
     <ScalarVariable name="est.f_on[5]" valueReference="545" description="|F_ext| above which a DoF is in contact" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="0.2"/>
     </ScalarVariable>
-    <!-- 278 -->
+    <!-- 284 -->
     <ScalarVariable name="est.f_on[6]" valueReference="546" description="|F_ext| above which a DoF is in contact" causality="parameter" variability="tunable">
       <Real unit="N.m" min="1e-9" start="0.2"/>
     </ScalarVariable>
-    <!-- 279 -->
+    <!-- 285 -->
     <ScalarVariable name="est.f_off[1]" valueReference="551" description="|F_ext| below which a DoF leaves contact (&lt;= est.f_on)" causality="parameter" variability="tunable">
       <Real unit="N" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 280 -->
+    <!-- 286 -->
     <ScalarVariable name="est.f_off[2]" valueReference="552" description="|F_ext| below which a DoF leaves contact (&lt;= est.f_on)" causality="parameter" variability="tunable">
       <Real unit="N" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 281 -->
+    <!-- 287 -->
     <ScalarVariable name="est.f_off[3]" valueReference="553" description="|F_ext| below which a DoF leaves contact (&lt;= est.f_on)" causality="parameter" variability="tunable">
       <Real unit="N" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 282 -->
+    <!-- 288 -->
     <ScalarVariable name="est.f_off[4]" valueReference="554" description="|F_ext| below which a DoF leaves contact (&lt;= est.f_on)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 283 -->
+    <!-- 289 -->
     <ScalarVariable name="est.f_off[5]" valueReference="555" description="|F_ext| below which a DoF leaves contact (&lt;= est.f_on)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 284 -->
+    <!-- 290 -->
     <ScalarVariable name="est.f_off[6]" valueReference="556" description="|F_ext| below which a DoF leaves contact (&lt;= est.f_on)" causality="parameter" variability="tunable">
       <Real unit="N.m" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 285 -->
+    <!-- 291 -->
     <ScalarVariable name="est.k_init[1]" valueReference="561" description="estimate before the first contact" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <!-- 286 -->
+    <!-- 292 -->
     <ScalarVariable name="est.k_init[2]" valueReference="562" description="estimate before the first contact" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <!-- 287 -->
+    <!-- 293 -->
     <ScalarVariable name="est.k_init[3]" valueReference="563" description="estimate before the first contact" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <!-- 288 -->
+    <!-- 294 -->
     <ScalarVariable name="est.k_init[4]" valueReference="564" description="estimate before the first contact" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <!-- 289 -->
+    <!-- 295 -->
     <ScalarVariable name="est.k_init[5]" valueReference="565" description="estimate before the first contact" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <!-- 290 -->
+    <!-- 296 -->
     <ScalarVariable name="est.k_init[6]" valueReference="566" description="estimate before the first contact" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <!-- 291 -->
+    <!-- 297 -->
     <ScalarVariable name="est.k_lo" valueReference="571" description="lower bound of the estimate" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <!-- 292 -->
+    <!-- 298 -->
     <ScalarVariable name="est.k_hi" valueReference="572" description="upper bound of the estimate" causality="parameter" variability="tunable">
       <Real unit="N/m" start="1000000.0"/>
     </ScalarVariable>
-    <!-- 293 -->
+    <!-- 299 -->
     <ScalarVariable name="est.p0[1]" valueReference="581" description="initial and largest RLS covariance diagonal for (K, K (x_s - x_c), D)" causality="parameter" variability="tunable">
       <Real min="1e-300" start="100000000.0"/>
     </ScalarVariable>
-    <!-- 294 -->
+    <!-- 300 -->
     <ScalarVariable name="est.p0[2]" valueReference="582" description="initial and largest RLS covariance diagonal for (K, K (x_s - x_c), D)" causality="parameter" variability="tunable">
       <Real min="1e-300" start="10000.0"/>
     </ScalarVariable>
-    <!-- 295 -->
+    <!-- 301 -->
     <ScalarVariable name="est.p0[3]" valueReference="583" description="initial and largest RLS covariance diagonal for (K, K (x_s - x_c), D)" causality="parameter" variability="tunable">
       <Real min="1e-300" start="10000.0"/>
     </ScalarVariable>

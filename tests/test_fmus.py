@@ -223,3 +223,15 @@ def test_plant_integrator_error_against_ten_times_more_substeps():
           f"(F_z at 1 s = {b[-1, 10]:.3f} N)")
     assert b[-1, 10] > 1.0, "the task reaches contact"
     assert dx < 5e-5 and df < 0.2, (dq, dx, df)
+
+
+def test_franka_like_gravity_interface_gives_the_same_trajectory():
+    """add_gravity = true on the plant with output.gravity = false on the controller is the
+    same closed loop as the default pair (controller sends g(q), plant adds nothing)."""
+    record = [("plant", v) for v in vec("q", 7) + vec("dq", 7) + vec("F_ext", 3)]
+    _, a, _ = closed_loop(1.0, {}, {"env.K[1]": 3200.0}, paper_start, record=record)
+    _, b, _ = closed_loop(
+        1.0, {"output.gravity": False}, {"env.K[1]": 3200.0, "add_gravity": True}, paper_start, record=record
+    )
+    err = np.abs(a - b).max()
+    assert err < 1e-12, err

@@ -264,7 +264,8 @@ struct State {
     acc: Vector6<f64>,
     prev_f_imp: Vector6<f64>,
     df_imp: Vector6<f64>,
-    prev_tau: Option<Vector7>,
+    /// The previous command without gravity (zero before the first tick: the hold command).
+    prev_tau: Vector7,
     est: [StiffnessEstimator; 6],
     rate_count: u64,
     sat_count: u64,
@@ -281,7 +282,7 @@ impl State {
             acc: Vector6::zeros(),
             prev_f_imp: Vector6::zeros(),
             df_imp: Vector6::zeros(),
-            prev_tau: None,
+            prev_tau: Vector7::zeros(),
             est: std::array::from_fn(|i| StiffnessEstimator::new(p.est_k_init[i])),
             rate_count: 0,
             sat_count: 0,
@@ -411,6 +412,38 @@ impl Controller {
             }
         }
         Ok(())
+    }
+
+    /// The outputs before the first tick, from the inputs known at initialization: the
+    /// command that holds the arm where it is (tau = g(q) when `output.gravity`, else 0; no
+    /// Cartesian wrench), and the measured pose and Cartesian inertia; the switching outputs
+    /// (n, delta, adm) stay 0 until the first tick starts the clocks. The first tick's
+    /// torque-rate limit starts from this hold command. Errors as [`Controller::tick`];
+    /// after the first tick it only returns the current outputs.
+    pub fn initial_outputs(&mut self, u: &Inputs) -> Result<&Outputs, TickError> {
+        if self.state.started {
+            return Ok(&self.outputs);
+        }
+        self.check_inputs(u)?;
+        let p = &self.params;
+        let mut out = Outputs::default();
+        match p.robot_mode {
+            RobotMode::Panda => {
+                panda::compute_all_terms(&self.model, &mut self.data, &u.q, &u.dq)?;
+                let mx = panda::cartesian_inertia(&self.data, p.cartesian_inertia)?;
+                out.x = self.data.pose;
+                out.mx = mx.diagonal();
+                if p.output_gravity {
+                    out.tau = self.data.gravity;
+                }
+            }
+            RobotMode::Cartesian => {
+                out.x = u.x_in;
+                out.mx = u.mx_in;
+            }
+        }
+        self.outputs = out;
+        Ok(&self.outputs)
     }
 
     /// One control tick of length `dt` with the inputs at its start. On error nothing changes.
@@ -632,22 +665,20 @@ impl Controller {
         // 7. torque
         if p.robot_mode == RobotMode::Panda {
             let d = &self.data;
+            // Limits act on the command without gravity, as franka_ros limits the torque it
+            // sends (libfranka's torque command excludes gravity): so a controller that adds
+            // g(q) and a Franka-like plant that adds it give the same torque bit for bit.
             let mut tau = d.jacobian.transpose() * out.f_ctrl
                 + d.coriolis
                 + torque::nullspace_torque(&d.jacobian, &u.q, &u.dq, &p.q_ns, g.ns_k, g.ns_d);
+            let (r, sat) =
+                torque::limit(&mut tau, Some(&s.prev_tau), p.tau_rate_max, dt, &p.tau_max);
+            s.rate_count += r as u64;
+            s.sat_count += sat as u64;
+            s.prev_tau = tau;
             if p.output_gravity {
                 tau += d.gravity;
             }
-            let (r, sat) = torque::limit(
-                &mut tau,
-                s.prev_tau.as_ref(),
-                p.tau_rate_max,
-                dt,
-                &p.tau_max,
-            );
-            s.rate_count += r as u64;
-            s.sat_count += sat as u64;
-            s.prev_tau = Some(tau);
             out.tau = tau;
         }
         out.tau_rate_limited = s.rate_count;

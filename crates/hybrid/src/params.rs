@@ -145,9 +145,11 @@ pub struct Params {
     pub n_stiffness: NStiffness,
     /// `output.gravity`: tau includes g(q) (eq. 3).
     pub output_gravity: bool,
-    /// `tau.max[1..7]` \[N m\]: symmetric torque saturation.
+    /// `tau.max[1..7]` \[N m\]: symmetric saturation of the command without gravity
+    /// (g(q) is added after the limits, as a Franka adds it to the command it receives).
     pub tau_max: Vector7,
-    /// `tau.rate_max` \[N m/s\]: torque-rate limit against the previous command.
+    /// `tau.rate_max` \[N m/s\]: rate limit of the command without gravity against the
+    /// previous one (the hold command, zero, before the first tick).
     pub tau_rate_max: f64,
     /// `q_ns[1..7]` \[rad\]: null-space posture.
     pub q_ns: Vector7,

@@ -1,20 +1,24 @@
 //! No heap allocation in a tick (panda and Cartesian mode, switching with every
-//! initialisation, the estimator on), checked with a counting global allocator.
+//! initialisation, the estimator on), checked with a global allocator that counts the
+//! allocations of the test's own thread (the test harness allocates on others).
 
 // Tests build parameter sets by mutating the defaults, which reads better than one literal.
 #![allow(clippy::field_reassign_with_default)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use hybrid::{Controller, Inputs, NMode, NStiffness, Params, RobotMode, SwitchInit, Vector6};
 
 struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
@@ -45,7 +49,7 @@ fn tick_does_not_allocate() {
             let mut c = Controller::new(p).unwrap();
             let mut u = Inputs::default();
             u.mx_in = Vector6::repeat(2.0);
-            let before = ALLOCS.load(Ordering::SeqCst);
+            let before = ALLOCS.with(|c| c.get());
             let mut sum = 0.0;
             for k in 0..200 {
                 let t = k as f64 * 1e-3;
@@ -60,11 +64,7 @@ fn tick_does_not_allocate() {
                 assert!(c.tick(&bad, 1e-3).is_err());
             }
             assert!(sum.is_finite());
-            assert_eq!(
-                ALLOCS.load(Ordering::SeqCst) - before,
-                0,
-                "{mode:?} {init:?}"
-            );
+            assert_eq!(ALLOCS.with(|c| c.get()) - before, 0, "{mode:?} {init:?}");
         }
     }
 }

@@ -318,3 +318,62 @@ fn paper_controllers_are_stable() {
         assert_eq!(r.outputs.last().unwrap().tau_saturated, 0);
     }
 }
+
+/// The torque limits act on the command without gravity and g(q) is added last, so
+/// `output.gravity = false` plus g(q) added by the plant (a Franka) equals
+/// `output.gravity = true` bit for bit, also while the rate limiter and the saturation act
+/// (a 2 cm setpoint step makes the first ticks rate-limited).
+#[test]
+fn gravity_in_the_output_is_added_after_the_limits() {
+    let model = Panda::gaz2019();
+    let mut data = Data::new(&model);
+    let mut with = Controller::new(Params::default()).unwrap();
+    let mut without = Controller::new(Params {
+        output_gravity: false,
+        ..Params::default()
+    })
+    .unwrap();
+    let mut u = Inputs::default();
+    panda::compute_all_terms(&model, &mut data, &u.q, &u.dq).unwrap();
+    u.x0 = data.pose;
+    u.x0[2] -= 0.02;
+    let mut limited = 0;
+    for k in 0..50 {
+        u.q[0] = 0.001 * k as f64;
+        u.dq[3] = 0.01 * (k as f64).sin();
+        panda::compute_all_terms(&model, &mut data, &u.q, &u.dq).unwrap();
+        let a = with.tick(&u, DT).unwrap().clone();
+        let b = without.tick(&u, DT).unwrap().clone();
+        assert_eq!(a.tau, b.tau + data.gravity, "tick {k}");
+        limited = a.tau_rate_limited;
+    }
+    assert!(limited > 0, "the test exercises the rate limiter");
+}
+
+/// Before the first tick the controller outputs the hold command: tau = g(q) (eq. 3 with
+/// F_CTRL = 0 at rest), or 0 when the plant adds gravity; the first tick's torque change is
+/// rate-limited from it.
+#[test]
+fn initial_outputs_hold_the_arm() {
+    let model = Panda::gaz2019();
+    let mut data = Data::new(&model);
+    let u = Inputs::default();
+    panda::compute_all_terms(&model, &mut data, &u.q, &u.dq).unwrap();
+    let mut c = Controller::new(Params::default()).unwrap();
+    let out = c.initial_outputs(&u).unwrap().clone();
+    assert_eq!(out.tau, data.gravity);
+    assert_eq!(out.x, data.pose);
+    let mut c0 = Controller::new(Params {
+        output_gravity: false,
+        ..Params::default()
+    })
+    .unwrap();
+    assert_eq!(c0.initial_outputs(&u).unwrap().tau, Vector7::zeros());
+    // a far setpoint: the first tick moves each joint torque by at most tau.rate_max * dt
+    let mut far = u.clone();
+    far.x0 = data.pose;
+    far.x0[2] -= 0.05;
+    let first = c.tick(&far, DT).unwrap();
+    let step = (first.tau - out.tau).amax();
+    assert!(step <= 1000.0 * DT + 1e-12, "{step}");
+}

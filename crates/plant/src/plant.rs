@@ -50,6 +50,9 @@ pub struct PlantState {
     vz: f64,
     sensor: ForceSensor,
     outputs: PlantOutputs,
+    /// g(q) at the previous communication point (at q_init before the first step): what
+    /// `add_gravity` adds during the current step.
+    gravity_held: Vector7,
 }
 
 /// The simulated cell. Build it with [`Plant::new`], then call [`Plant::step`] once per
@@ -105,12 +108,12 @@ impl Plant {
             q: Vector7::from(params.q_init),
             dq: Vector7::zeros(),
         };
-        let origin = match params.robot_mode {
+        let (origin, gravity) = match params.robot_mode {
             PlantMode::Panda => {
-                panda::forward_kinematics(&model, &mut data, &arm.q)?;
-                data.tcp.translation.vector
+                panda::compute_all_terms(&model, &mut data, &arm.q, &arm.dq)?;
+                (data.tcp.translation.vector, data.gravity)
             }
-            PlantMode::PointMass => Vector3::zeros(),
+            PlantMode::PointMass => (Vector3::zeros(), Vector7::zeros()),
         };
         let surface = Surface::new(
             origin,
@@ -132,6 +135,7 @@ impl Plant {
             vz: 0.0,
             sensor,
             outputs: PlantOutputs::default(),
+            gravity_held: gravity,
         };
         let mut plant = Plant {
             params,
@@ -186,16 +190,21 @@ impl Plant {
         let n = self.params.substeps;
         let dt = h / f64::from(n);
         let t0 = self.state.time;
-        // A Franka-like interface adds g(q) of the communication point, held over the step
-        // as its 1 kHz torque loop does.
+        // A Franka-like interface adds g(q) of the previous communication point, held over
+        // the step: the state the controller's command (one step of transport delay) was
+        // computed from. So gravity added here or by the controller is the same closed loop.
         let mut tau = inputs.tau;
+        let mut gravity_now = self.state.gravity_held;
         for k in 0..n {
             let t = t0 + f64::from(k) * dt;
             match self.params.robot_mode {
                 PlantMode::Panda => {
                     arm_terms(&self.model, &mut self.data, &self.state.arm)?;
-                    if k == 0 && self.params.add_gravity {
-                        tau += self.data.gravity;
+                    if k == 0 {
+                        gravity_now = self.data.gravity;
+                        if self.params.add_gravity {
+                            tau += self.state.gravity_held;
+                        }
                     }
                     let f_env = tcp_contact(&self.surface, t, &self.data).wrench;
                     arm_substep(
@@ -222,6 +231,7 @@ impl Plant {
             self.check_bounds(t + dt)?;
         }
         self.state.time = t0 + h;
+        self.state.gravity_held = gravity_now;
         self.state.outputs = self.measure(h)?;
         Ok(())
     }

@@ -62,8 +62,9 @@ fn gravity_compensation_holds_the_arm_still() {
     }
 }
 
-/// `add_gravity` adds g(q) of the communication point: an external controller that sends
-/// tau + g(q_k) to a plant without it gives the same trajectory bit for bit.
+/// `add_gravity` adds g(q) of the previous communication point: an external controller that
+/// sends tau + g(q) of the state it last measured (one step of delay, g(q_init) at first) to
+/// a plant without it gives the same trajectory bit for bit.
 #[test]
 fn add_gravity_equals_gravity_in_the_command() {
     let mut with = Plant::new(
@@ -75,6 +76,7 @@ fn add_gravity_equals_gravity_in_the_command() {
     )
     .unwrap();
     let mut without = Plant::new(PlantParams::default(), 0.0).unwrap();
+    let mut measured = without.outputs().q;
     for k in 0..600 {
         let t = k as f64 * H;
         let amplitude = |j: usize| if j < 4 { 1.0 } else { 0.05 };
@@ -87,7 +89,8 @@ fn add_gravity_equals_gravity_in_the_command() {
             },
         )
         .unwrap();
-        let g = gravity(&without.outputs().q);
+        let g = gravity(&measured);
+        measured = without.outputs().q;
         without
             .step(
                 H,

@@ -113,10 +113,16 @@ impl Model for HybridController {
         }
     }
 
+    /// Builds the controller; the outputs at the start time are its hold command for the
+    /// inputs known now (their start values, or what the master set in initialization mode):
+    /// tau = g(q) with output.gravity, so the arm does not sag during the first step.
     fn exit_initialization(&mut self, _experiment: &Experiment) -> Result<(), ModelError> {
-        let controller =
+        let mut controller =
             Controller::new(self.params()).map_err(|e| ModelError::new(e.to_string()))?;
-        self.outputs = controller.outputs().clone();
+        let initial = controller
+            .initial_outputs(&self.inputs)
+            .map_err(|e| ModelError::new(e.to_string()))?;
+        self.outputs = initial.clone();
         self.controller = Some(controller);
         Ok(())
     }
@@ -379,6 +385,9 @@ fn parameters(t: &mut Table<HybridController>) {
         .tunable()
         .units(&STIFFNESS)
         .desc("ott law: n = 1 at and above");
+    t.booleans(475, "switch.dofs", 6, |m: &mut C, i| &mut m.params.switch_dofs[i])
+        .tunable()
+        .desc("DoFs that switch; the others stay in impedance (default: the translations; the rotations with the paper's gains are unstable in admittance)");
     t.enumeration_via::<NStiffnessItems, _>(471, "n.stiffness", |m: &mut C, _| {
         &mut m.params.n_stiffness
     })
