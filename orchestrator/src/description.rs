@@ -288,10 +288,10 @@ impl ModelDescription {
                         items.push((item, value));
                     }
                     enums.insert(name.clone(), EnumType { name, items });
-                } else if let Some(r) = st.children().find(|n| n.has_tag_name("Real")) {
-                    if let Some(u) = r.attribute("unit") {
-                        type_units.insert(name, u.to_string());
-                    }
+                } else if let Some(r) = st.children().find(|n| n.has_tag_name("Real"))
+                    && let Some(u) = r.attribute("unit")
+                {
+                    type_units.insert(name, u.to_string());
                 }
             }
         }

@@ -70,7 +70,7 @@ fn mode(native: bool) -> Mode {
     if native { Mode::Native } else { Mode::Fmi }
 }
 
-fn load(path: &PathBuf) -> Result<(Scenario, Vec<std::sync::Arc<fmu::Fmu>>)> {
+fn load(path: &std::path::Path) -> Result<(Scenario, Vec<std::sync::Arc<fmu::Fmu>>)> {
     let s = Scenario::load(path)?;
     let fmus = plan::load_fmus(&s)?;
     Ok((s, fmus))

@@ -15,7 +15,9 @@
 //! - `force_overshoot`: of the plant's measured F_ext[3] (z) over its final value F_N:
 //!   (max_k s F(t_k) - |F_N|) / |F_N| with s = sign(F_N), clamped at 0; null when
 //!   |F_N| < 1e-9. `force_overshoot_abs` is the same in N.
-//! - `torque_rate_saturations`: pairs (row k >= 1, joint j) with
+//! - `torque_rate_saturations`: the increase of the controller's cumulative output
+//!   `tau.rate_limited` (joint-ticks limited by tau.rate_max) over the run when it has one;
+//!   otherwise the pairs (row k >= 1, joint j) with
 //!   |tau_j(t_k) - tau_j(t_{k-1})| >= tau.rate_max * h * (1 - 1e-9), from the controller's
 //!   `tau[j]` outputs and its `tau.rate_max` parameter (the run's start value, else the
 //!   FMU's).
@@ -52,6 +54,9 @@ fn plant(instances: &[PlannedInstance]) -> Option<usize> {
 pub fn probes(instances: &[PlannedInstance]) -> Vec<(usize, String)> {
     let mut out = Vec::new();
     if let Some(c) = controller(instances) {
+        if output(&instances[c], "tau.rate_limited") {
+            out.push((c, "tau.rate_limited".to_string()));
+        }
         for (base, n) in [("p", 6), ("adm", 6), ("F_ctrl", 6), ("tau", 7)] {
             for i in 1..=n {
                 let name = format!("{base}[{i}]");
@@ -163,7 +168,14 @@ pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Js
     }
 
     let mut saturations = None;
-    if let Some(ci) = controller(&plan.instances) {
+    let counter = c.as_ref().and_then(|c| series(plan, data, &format!("{c}.tau.rate_limited")));
+    if let Some(counter) = counter {
+        // The controller counts rate-limited joint-ticks itself (cumulative output).
+        let v: Vec<f64> = counter.collect();
+        if let (Some(first), Some(last)) = (v.first(), v.last()) {
+            saturations = Some((last - first) as usize);
+        }
+    } else if let Some(ci) = controller(&plan.instances) {
         let inst = &plan.instances[ci];
         let rate_max = inst
             .starts

@@ -337,7 +337,7 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
     let mut steps = 0;
     if !(step > 0.0 && step.is_finite()) {
         p.push(format!("{file}: `step` = {step} must be a positive number"));
-    } else if !(stop > start) {
+    } else if stop.partial_cmp(&start) != Some(std::cmp::Ordering::Greater) {
         p.push(format!(
             "{file}: `stop` = {stop} must be after `start` = {start}"
         ));
@@ -369,19 +369,19 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
             ));
         }
         let md = &fmu.description;
-        if let Some(s) = md.default_experiment.step {
-            if (s - step).abs() > 1e-12 * s.abs() {
-                if md.can_handle_variable_step {
-                    warnings.push(format!(
+        if let Some(s) = md.default_experiment.step
+            && (s - step).abs() > 1e-12 * s.abs()
+        {
+            if md.can_handle_variable_step {
+                warnings.push(format!(
                         "{key}: `step` = {step} differs from the FMU's DefaultExperiment stepSize = {s} \
                          (allowed: it can handle variable communication step sizes)"
                     ));
-                } else {
-                    p.push(format!(
+            } else {
+                p.push(format!(
                         "{key}: `step` = {step} differs from the FMU's DefaultExperiment stepSize = {s}, and the FMU \
                          cannot handle variable communication step sizes"
                     ));
-                }
             }
         }
         instances.push(PlannedInstance {
@@ -548,13 +548,13 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                     continue;
                 }
             }
-            if let (Some(ua), Some(ub)) = (&x.unit, &y.unit) {
-                if !units_match(&mda, ua, &mdb, ub) {
-                    p.push(format!(
-                        "{what}: unit mismatch: `{xn}` is in {ua}, `{yn}` is in {ub}"
-                    ));
-                    continue;
-                }
+            if let (Some(ua), Some(ub)) = (&x.unit, &y.unit)
+                && !units_match(&mda, ua, &mdb, ub)
+            {
+                p.push(format!(
+                    "{what}: unit mismatch: `{xn}` is in {ua}, `{yn}` is in {ub}"
+                ));
+                continue;
             }
             if let Some(prev) = driven.get(&(ib, y.vr)) {
                 p.push(format!(
@@ -759,7 +759,10 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                     p.push(format!("{what}: `time` and `values` need the same, non-zero number of entries ({} and {})", time.len(), values.len()));
                     continue;
                 }
-                if let Some(k) = time.windows(2).position(|w| !(w[1] > w[0])) {
+                if let Some(k) = time
+                    .windows(2)
+                    .position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+                {
                     p.push(format!(
                         "{what}: `time` must increase ({} then {})",
                         time[k],

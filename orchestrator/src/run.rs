@@ -91,11 +91,11 @@ pub fn instantiate(plan: &Plan, mode: Mode, reuse: bool) -> Result<Vec<Box<dyn S
     for (i, inst) in plan.instances.iter().enumerate() {
         if reuse {
             let kept = POOL.with(|p| p.borrow_mut().remove(&key(plan, i, mode)));
-            if let Some(mut s) = kept {
-                if s.reset().is_ok() {
-                    slaves.push(s);
-                    continue;
-                }
+            if let Some(mut s) = kept
+                && s.reset().is_ok()
+            {
+                slaves.push(s);
+                continue;
             }
         }
         let s: Box<dyn Slave> = match mode {

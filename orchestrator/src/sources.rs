@@ -40,7 +40,10 @@ impl MinimumJerk {
                 p.len()
             ));
         }
-        if let Some(i) = times.windows(2).position(|w| !(w[1] > w[0])) {
+        if let Some(i) = times
+            .windows(2)
+            .position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        {
             return Err(format!(
                 "waypoint times must increase: t = {} then t = {}",
                 times[i],
