@@ -21,6 +21,8 @@ pub mod scenario;
 pub mod slave;
 pub mod sources;
 
-/// Registers the native models linked into `cosim` (the product FMUs' models, once their
-/// crates exist).
-pub fn register_native_models() {}
+/// Registers the native models linked into `cosim`: the product FMUs' models.
+pub fn register_native_models() {
+    native::register::<hybrid_controller::HybridController>();
+    native::register::<panda_environment::PandaEnvironment>();
+}

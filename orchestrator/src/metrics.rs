@@ -24,6 +24,8 @@
 //! - `wall_time` (s, instantiation to termination), `loop_time` (the stepping loop),
 //!   `real_time_factor` = (stop - start) / wall_time, `steps_per_second` = steps / loop_time.
 
+use std::collections::HashMap;
+
 use serde_json::{Value as Json, json};
 
 use crate::description::{Causality, Start};
@@ -79,40 +81,91 @@ pub struct Timing {
     pub loop_time: f64,
 }
 
-/// The series of probe `name` (instance.variable), if probed.
-fn series<'a>(
-    plan: &Plan,
-    data: &'a [f64],
-    name: &str,
-) -> Option<impl Iterator<Item = f64> + use<'a>> {
-    let width = plan.probes.len();
-    let col = plan.probes.iter().position(|(n, _)| n == name)?;
-    Some(data.chunks_exact(width).map(move |row| row[col]))
+/// The probed series a run's metrics are computed from, by local variable name.
+#[derive(Clone, Debug, Default)]
+pub struct Signals {
+    /// The communication step h.
+    pub step: f64,
+    /// Controller outputs (`p[1]`, `adm[1]`, `F_ctrl[1]`, `tau[1]`, `tau.rate_limited`).
+    pub controller: HashMap<String, Vec<f64>>,
+    /// The plant's `F_ext[3]`.
+    pub plant_fz: Option<Vec<f64>>,
+    /// The controller's `tau.rate_max`.
+    pub rate_max: Option<f64>,
+}
+
+impl Signals {
+    /// Splits the probe data of a run (row-major, `plan.probes.len()` per row).
+    pub fn from_probes(plan: &Plan, data: &[f64]) -> Signals {
+        let width = plan.probes.len();
+        let column = |k: usize| -> Vec<f64> {
+            if width == 0 {
+                Vec::new()
+            } else {
+                data.chunks_exact(width).map(|row| row[k]).collect()
+            }
+        };
+        let mut s = Signals {
+            step: plan.step,
+            ..Signals::default()
+        };
+        let c = controller(&plan.instances);
+        let pl = plant(&plan.instances);
+        for (k, (_, slot)) in plan.probes.iter().enumerate() {
+            let inst = &plan.instances[slot.instance];
+            let local = inst.reads.name(slot.kind, slot.index).to_string();
+            if Some(slot.instance) == c {
+                s.controller.insert(local, column(k));
+            } else if Some(slot.instance) == pl && local == "F_ext[3]" {
+                s.plant_fz = Some(column(k));
+            }
+        }
+        if let Some(ci) = c {
+            let inst = &plan.instances[ci];
+            s.rate_max = inst
+                .starts
+                .iter()
+                .find(|s| s.name == "tau.rate_max")
+                .and_then(|s| {
+                    if let Value::Real(x) = s.value {
+                        Some(x)
+                    } else {
+                        None
+                    }
+                })
+                .or_else(|| {
+                    match inst
+                        .fmu
+                        .description
+                        .variable("tau.rate_max")
+                        .and_then(|v| v.start.clone())
+                    {
+                        Some(Start::Real(x)) => Some(x),
+                        _ => None,
+                    }
+                });
+        }
+        s
+    }
 }
 
 fn opt(x: Option<f64>) -> Json {
     x.filter(|v| v.is_finite()).map_or(Json::Null, |v| json!(v))
 }
 
-/// metrics.json of a run with `rows` rows of probe data.
-pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Json {
-    let h = plan.step;
-    let c = controller(&plan.instances).map(|i| plan.instances[i].name.clone());
-    let name = |base: &str, i: usize| {
-        c.as_ref()
-            .map(|c| format!("{c}.{base}[{i}]"))
-            .unwrap_or_default()
+/// The metrics of [`Signals`] (see the module documentation).
+pub fn evaluate(sig: &Signals) -> Json {
+    let h = sig.step;
+    let get = |base: &str, i: usize| {
+        sig.controller
+            .get(&format!("{base}[{i}]"))
+            .filter(|v| !v.is_empty())
     };
 
     let rms: Vec<Json> = (1..=6)
         .map(|i| {
-            series(plan, data, &name("p", i)).map_or(Json::Null, |s| {
-                let (sum, n) = s.fold((0.0, 0usize), |(a, n), x| (a + x * x, n + 1));
-                if n == 0 {
-                    Json::Null
-                } else {
-                    json!((sum / n as f64).sqrt())
-                }
+            get("p", i).map_or(Json::Null, |p| {
+                json!((p.iter().map(|x| x * x).sum::<f64>() / p.len() as f64).sqrt())
             })
         })
         .collect();
@@ -121,19 +174,14 @@ pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Js
     let mut jumps = Vec::new();
     let mut rate_jumps = Vec::new();
     for i in 1..=6 {
-        let (Some(adm), Some(f)) = (
-            series(plan, data, &name("adm", i)),
-            series(plan, data, &name("F_ctrl", i)),
-        ) else {
+        let (Some(adm), Some(f)) = (get("adm", i), get("F_ctrl", i)) else {
             switches.push(Json::Null);
             jumps.push(Json::Null);
             rate_jumps.push(Json::Null);
             continue;
         };
-        let adm: Vec<f64> = adm.collect();
-        let f: Vec<f64> = f.collect();
         let (mut count, mut jump, mut rate): (u64, Option<f64>, Option<f64>) = (0, None, None);
-        for k in 1..adm.len() {
+        for k in 1..adm.len().min(f.len()) {
             if adm[k - 1] == 0.0 && adm[k] != 0.0 {
                 count += 1;
                 let j = (f[k] - f[k - 1]).abs();
@@ -151,59 +199,34 @@ pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Js
     let max_of = |v: &[Json]| v.iter().filter_map(Json::as_f64).reduce(f64::max);
 
     let (mut overshoot, mut overshoot_abs, mut final_force) = (None, None, None);
-    if let Some(pl) = plant(&plan.instances) {
-        let fz: Vec<f64> = series(plan, data, &format!("{}.F_ext[3]", plan.instances[pl].name))
-            .unwrap()
-            .collect();
-        if let Some(&last) = fz.last() {
-            final_force = Some(last);
-            if last.abs() >= 1e-9 {
-                let s = last.signum();
-                let peak = fz.iter().map(|x| s * x).fold(f64::NEG_INFINITY, f64::max);
-                let abs = (peak - last.abs()).max(0.0);
-                overshoot_abs = Some(abs);
-                overshoot = Some(abs / last.abs());
-            }
+    if let Some(&last) = sig.plant_fz.as_ref().and_then(|f| f.last()) {
+        final_force = Some(last);
+        if last.abs() >= 1e-9 {
+            let s = last.signum();
+            let peak = sig
+                .plant_fz
+                .as_ref()
+                .unwrap()
+                .iter()
+                .map(|x| s * x)
+                .fold(f64::NEG_INFINITY, f64::max);
+            let abs = (peak - last.abs()).max(0.0);
+            overshoot_abs = Some(abs);
+            overshoot = Some(abs / last.abs());
         }
     }
 
     let mut saturations = None;
-    let counter = c.as_ref().and_then(|c| series(plan, data, &format!("{c}.tau.rate_limited")));
-    if let Some(counter) = counter {
+    if let Some(counter) = sig
+        .controller
+        .get("tau.rate_limited")
+        .filter(|v| !v.is_empty())
+    {
         // The controller counts rate-limited joint-ticks itself (cumulative output).
-        let v: Vec<f64> = counter.collect();
-        if let (Some(first), Some(last)) = (v.first(), v.last()) {
-            saturations = Some((last - first) as usize);
-        }
-    } else if let Some(ci) = controller(&plan.instances) {
-        let inst = &plan.instances[ci];
-        let rate_max = inst
-            .starts
-            .iter()
-            .find(|s| s.name == "tau.rate_max")
-            .and_then(|s| {
-                if let Value::Real(x) = s.value {
-                    Some(x)
-                } else {
-                    None
-                }
-            })
-            .or_else(|| {
-                match inst
-                    .fmu
-                    .description
-                    .variable("tau.rate_max")
-                    .and_then(|v| v.start.clone())
-                {
-                    Some(Start::Real(x)) => Some(x),
-                    _ => None,
-                }
-            });
-        let taus: Vec<Vec<f64>> = (1..=7)
-            .filter_map(|j| series(plan, data, &name("tau", j)))
-            .map(Iterator::collect)
-            .collect();
-        if let (Some(rmax), false) = (rate_max, taus.is_empty()) {
+        saturations = Some((counter[counter.len() - 1] - counter[0]) as u64);
+    } else if let Some(rmax) = sig.rate_max {
+        let taus: Vec<&Vec<f64>> = (1..=7).filter_map(|j| get("tau", j)).collect();
+        if !taus.is_empty() {
             let limit = rmax * h * (1.0 - 1e-9);
             let n: usize = taus
                 .iter()
@@ -213,14 +236,11 @@ pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Js
                         .count()
                 })
                 .sum();
-            saturations = Some(n);
+            saturations = Some(n as u64);
         }
     }
 
-    let sim = plan.stop - plan.start;
     json!({
-        "completed": completed,
-        "steps": plan.steps,
         "rms_p": rms,
         "switches": switches,
         "force_jump": jumps,
@@ -231,11 +251,20 @@ pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Js
         "force_overshoot": opt(overshoot),
         "force_overshoot_abs": opt(overshoot_abs),
         "torque_rate_saturations": saturations,
-        "wall_time": timing.wall_time,
-        "loop_time": timing.loop_time,
-        "real_time_factor": opt(Some(sim / timing.wall_time)),
-        "steps_per_second": opt(Some(plan.steps as f64 / timing.loop_time)),
     })
+}
+
+/// metrics.json of a run from its probe data and timings.
+pub fn compute(plan: &Plan, data: &[f64], timing: Timing, completed: bool) -> Json {
+    let mut m = evaluate(&Signals::from_probes(plan, data));
+    let sim = plan.stop - plan.start;
+    m["completed"] = json!(completed);
+    m["steps"] = json!(plan.steps);
+    m["wall_time"] = json!(timing.wall_time);
+    m["loop_time"] = json!(timing.loop_time);
+    m["real_time_factor"] = opt(Some(sim / timing.wall_time));
+    m["steps_per_second"] = opt(Some(plan.steps as f64 / timing.loop_time));
+    m
 }
 
 /// The deterministic scalar metrics of the batch summary (no timings), in column order.
@@ -281,4 +310,64 @@ pub fn summary_values(m: &Json) -> Vec<String> {
         out.push(fmt(&m[k]));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn signals(pairs: &[(&str, Vec<f64>)]) -> Signals {
+        Signals {
+            step: 0.5,
+            controller: pairs
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.clone()))
+                .collect(),
+            ..Signals::default()
+        }
+    }
+
+    #[test]
+    fn everything_is_null_without_the_variables() {
+        let m = evaluate(&Signals {
+            step: 0.1,
+            ..Signals::default()
+        });
+        assert!(m["rms_p"].as_array().unwrap().iter().all(Json::is_null));
+        assert!(m["switches"][0].is_null() && m["force_jump_max"].is_null());
+        assert!(m["force_overshoot"].is_null() && m["torque_rate_saturations"].is_null());
+        assert_eq!(summary_values(&m), vec![String::new(); SUMMARY.len()]);
+    }
+
+    #[test]
+    fn rms_switch_jumps_overshoot_and_saturations() {
+        let mut s = signals(&[
+            ("p[1]", vec![3.0, -4.0, 0.0, 0.0]),
+            ("adm[3]", vec![0.0, 0.0, 1.0, 1.0, 0.0, 1.0]),
+            // F: ramp 0, 1, then +3 at the first switch (k = 2), then 4, 5, 8 at k = 5.
+            ("F_ctrl[3]", vec![0.0, 1.0, 4.0, 4.0, 5.0, 8.0]),
+            ("tau[1]", vec![0.0, 1.0, 1.5, 2.5]),
+            ("tau[2]", vec![0.0, 0.0, 1.0, 1.0]),
+        ]);
+        s.rate_max = Some(2.0); // limit per step: 2 * 0.5 = 1
+        s.plant_fz = Some(vec![0.0, 6.0, 12.0, 9.0, 10.0]);
+        let m = evaluate(&s);
+        assert_eq!(m["rms_p"][0], json!((25.0f64 / 4.0).sqrt()));
+        assert!(m["rms_p"][1].is_null());
+        assert_eq!(m["switches"][2], 2);
+        // Jumps: |4 - 1| = 3 at k = 2, |8 - 5| = 3 at k = 5; rates: |(3 - 1)/h| = 4, |(3 - 1)/h| = 4.
+        assert_eq!(m["force_jump"][2], 3.0);
+        assert_eq!(m["force_rate_jump"][2], 4.0);
+        assert_eq!(m["force_jump_max"], 3.0);
+        assert_eq!(m["force_overshoot_abs"], 2.0);
+        assert_eq!(m["force_overshoot"], 0.2);
+        assert_eq!(m["torque_rate_saturations"], 3, "tau[1] twice, tau[2] once");
+        let row = summary_values(&m);
+        assert_eq!(row[0], "2.5");
+        assert_eq!(row[6], "2");
+        // The controller's own counter wins when it exists.
+        s.controller
+            .insert("tau.rate_limited".into(), vec![0.0, 0.0, 4.0, 7.0]);
+        assert_eq!(evaluate(&s)["torque_rate_saturations"], 7);
+    }
 }

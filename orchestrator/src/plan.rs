@@ -61,6 +61,15 @@ impl IoSet {
             Kind::Bool => &mut self.bool,
         }
     }
+    /// The variable name at `index` of `kind`.
+    pub fn name(&self, kind: Kind, index: usize) -> &str {
+        match kind {
+            Kind::Real => &self.real[index].1,
+            Kind::Int => &self.int[index].1,
+            Kind::Bool => &self.bool[index].1,
+        }
+    }
+
     /// The index of `vr` in the list of its kind, adding it when new.
     fn slot(&mut self, kind: Kind, vr: u32, name: &str) -> usize {
         let list = self.list(kind);
