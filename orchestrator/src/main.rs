@@ -64,6 +64,18 @@ enum Command {
     Info { fmu: PathBuf },
     /// Validate a scenario (and every run of its sweep) without running it.
     Check { scenario: PathBuf },
+    /// Time a scenario: FMI mode and (when its models are linked) native mode, alternating;
+    /// prints medians, the cost split (each instance's steps vs. the master) and the
+    /// FMI/native ratio, and writes bench.json.
+    Bench {
+        scenario: PathBuf,
+        /// Output directory (fmi/, native/, bench.json).
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Repetitions per mode.
+        #[arg(long, default_value_t = 5)]
+        repeat: usize,
+    },
 }
 
 fn mode(native: bool) -> Mode {
@@ -155,6 +167,17 @@ fn main_inner() -> Result<()> {
         Command::Info { fmu } => {
             let f = fmu::Fmu::load(&fmu)?;
             print!("{}", info::describe(&f));
+            Ok(())
+        }
+        Command::Bench {
+            scenario,
+            out,
+            repeat,
+        } => {
+            let (s, fmus) = load(&scenario)?;
+            let p = plan::build(&s, &fmus, &[])?;
+            let r = run::bench(&p, &out, repeat)?;
+            println!("{}", serde_json::to_string_pretty(&r).expect("json"));
             Ok(())
         }
         Command::Check { scenario } => {

@@ -69,6 +69,8 @@ pub struct Outcome {
     /// Seconds spent in initialization and in the stepping loop.
     pub init_seconds: f64,
     pub loop_seconds: f64,
+    /// With profiling: seconds spent in each instance's fmi2DoStep.
+    pub step_seconds: Vec<f64>,
 }
 
 /// A run that stopped on an FMU failure: the error, and what was recorded until then.
@@ -161,11 +163,13 @@ impl Runtime<'_> {
     }
 }
 
-/// Initializes the instances and runs the plan, writing rows to `recorder`.
+/// Initializes the instances and runs the plan, writing rows to `recorder`. With `profile`,
+/// the time spent in each instance's fmi2DoStep is measured (two clock reads per call).
 pub fn simulate(
     plan: &Plan,
     slaves: &mut [Box<dyn Slave>],
     recorder: &mut Recorder,
+    profile: bool,
 ) -> std::result::Result<Outcome, Box<Stopped>> {
     let t_init = Instant::now();
     let mut outcome = Outcome {
@@ -173,6 +177,7 @@ pub fn simulate(
         probes: Vec::new(),
         init_seconds: 0.0,
         loop_seconds: 0.0,
+        step_seconds: vec![0.0; plan.instances.len()],
     };
     let mut rt = Runtime {
         plan,
@@ -229,7 +234,12 @@ pub fn simulate(
         let next = plan.time(k + 1);
         let mut advance = || -> Result<()> {
             for (i, s) in slaves.iter_mut().enumerate() {
-                s.do_step(t, plan.step).map_err(|f| {
+                let clock = profile.then(Instant::now);
+                let r = s.do_step(t, plan.step);
+                if let Some(c) = clock {
+                    outcome.step_seconds[i] += c.elapsed().as_secs_f64();
+                }
+                r.map_err(|f| {
                     fail(
                         plan,
                         i,

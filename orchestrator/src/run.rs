@@ -124,6 +124,19 @@ pub struct RunReport {
 
 /// Runs `plan` into `out` (created if needed).
 pub fn execute(plan: &Plan, mode: Mode, out: &Path, reuse: bool) -> Result<RunReport> {
+    execute_with(plan, mode, out, reuse, false)
+}
+
+/// [`execute`], optionally measuring the time of every instance's steps (metrics.json gets
+/// `"profile": {"do_step": {instance: s}, "master": s}`, the master being the rest of the
+/// loop: exchange, sources, recording).
+pub fn execute_with(
+    plan: &Plan,
+    mode: Mode,
+    out: &Path,
+    reuse: bool,
+    profile: bool,
+) -> Result<RunReport> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     write_json(&out.join("run.json"), &run_json(plan))?;
     crate::fmu_log::install();
@@ -132,7 +145,7 @@ pub fn execute(plan: &Plan, mode: Mode, out: &Path, reuse: bool) -> Result<RunRe
     let mut slaves = instantiate(plan, mode, reuse)?;
     let names: Vec<String> = plan.columns.iter().map(|c| c.name.clone()).collect();
     let mut recorder = Recorder::create(&out.join(&plan.output), &names)?;
-    let result = master::simulate(plan, &mut slaves, &mut recorder);
+    let result = master::simulate(plan, &mut slaves, &mut recorder, profile);
     recorder.flush()?;
     drop(recorder);
     let (outcome, error) = match result {
@@ -150,9 +163,100 @@ pub fn execute(plan: &Plan, mode: Mode, out: &Path, reuse: bool) -> Result<RunRe
     };
     let mut m = metrics::compute(plan, &outcome.probes, timing, error.is_none());
     m["rows"] = json!(outcome.rows);
+    if profile {
+        let steps: Map<String, Json> = plan
+            .instances
+            .iter()
+            .zip(&outcome.step_seconds)
+            .map(|(i, s)| (i.name.clone(), json!(s)))
+            .collect();
+        let master = outcome.loop_seconds - outcome.step_seconds.iter().sum::<f64>();
+        m["profile"] = json!({"do_step": steps, "master": master});
+    }
     if let Some(e) = &error {
         m["error"] = json!(format!("{e:#}"));
     }
     write_json(&out.join("metrics.json"), &m)?;
     Ok(RunReport { metrics: m, error })
+}
+
+/// One mode's measurements in [`bench`].
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct BenchMode {
+    /// Median over the repetitions (s).
+    pub wall_time: f64,
+    pub loop_time: f64,
+    pub real_time_factor: f64,
+    /// Median seconds in each instance's steps, and in the rest of the loop.
+    pub do_step: Vec<(String, f64)>,
+    pub master: f64,
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// `cosim bench`: runs `plan` `repeat` times in FMI mode and, when every model is linked, in
+/// native mode (alternating, on this thread), and reports medians, the cost split and the
+/// FMI/native ratio; also checks that both modes wrote identical results.
+pub fn bench(plan: &Plan, out: &Path, repeat: usize) -> Result<Json> {
+    let native_ok = plan.instances.iter().all(|i| {
+        crate::native::registered().contains(&i.fmu.description.model_identifier.as_str())
+    });
+    let modes: Vec<Mode> = if native_ok {
+        vec![Mode::Fmi, Mode::Native]
+    } else {
+        vec![Mode::Fmi]
+    };
+    let mut samples: HashMap<Mode, Vec<Json>> = HashMap::new();
+    for _ in 0..repeat.max(1) {
+        for &mode in &modes {
+            let dir = out.join(format!("{mode:?}").to_lowercase());
+            let r = execute_with(plan, mode, &dir, false, true)?;
+            if let Some(e) = r.error {
+                return Err(e.context(format!("benchmark run ({mode:?})")));
+            }
+            samples.entry(mode).or_default().push(r.metrics);
+        }
+    }
+    let summarize = |runs: &[Json]| {
+        let pick = |f: &dyn Fn(&Json) -> f64| median(runs.iter().map(f).collect());
+        let do_step = plan
+            .instances
+            .iter()
+            .map(|i| {
+                (
+                    i.name.clone(),
+                    pick(&|m| m["profile"]["do_step"][&i.name].as_f64().unwrap_or(0.0)),
+                )
+            })
+            .collect();
+        BenchMode {
+            wall_time: pick(&|m| m["wall_time"].as_f64().unwrap_or(0.0)),
+            loop_time: pick(&|m| m["loop_time"].as_f64().unwrap_or(0.0)),
+            real_time_factor: pick(&|m| m["real_time_factor"].as_f64().unwrap_or(0.0)),
+            do_step,
+            master: pick(&|m| m["profile"]["master"].as_f64().unwrap_or(0.0)),
+        }
+    };
+    let fmi = summarize(&samples[&Mode::Fmi]);
+    let mut report = json!({
+        "steps": plan.steps,
+        "simulated_time": plan.stop - plan.start,
+        "repeat": repeat.max(1),
+        "fmi": fmi,
+    });
+    if native_ok {
+        let native = summarize(&samples[&Mode::Native]);
+        report["fmi_over_native"] = json!(fmi.loop_time / native.loop_time);
+        let a = std::fs::read(out.join("fmi").join(&plan.output))?;
+        let b = std::fs::read(out.join("native").join(&plan.output))?;
+        report["identical_results"] = json!(a == b);
+        report["native"] = json!(native);
+    } else {
+        report["native"] = Json::Null;
+    }
+    write_json(&out.join("bench.json"), &report)?;
+    Ok(report)
 }

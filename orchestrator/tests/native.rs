@@ -74,6 +74,13 @@ fn native_results_equal_fmi_results_bit_for_bit() {
         }
     }
     run::clear_pool();
+
+    // The benchmark: both modes, identical results, a cost split per instance.
+    let b = run::bench(&p, &dir.path().join("bench"), 2).unwrap();
+    assert_eq!(b["identical_results"], true);
+    assert!(b["fmi_over_native"].as_f64().unwrap() > 0.0);
+    assert_eq!(b["fmi"]["do_step"].as_array().unwrap().len(), 3);
+    assert!(b["native"]["master"].as_f64().unwrap() > 0.0);
 }
 
 #[test]
