@@ -10,6 +10,7 @@ use anyhow::{Context, Result};
 pub struct Recorder {
     out: BufWriter<std::fs::File>,
     fmt: ryu::Buffer,
+    int: itoa::Buffer,
     line: String,
 }
 
@@ -29,6 +30,7 @@ impl Recorder {
         Ok(Recorder {
             out,
             fmt: ryu::Buffer::new(),
+            int: itoa::Buffer::new(),
             line: String::with_capacity(64 * (columns.len() + 1)),
         })
     }
@@ -36,8 +38,7 @@ impl Recorder {
     fn push(&mut self, v: f64) {
         if v.is_finite() && v == v.trunc() && v.abs() < 1e15 {
             // Whole numbers (counters, booleans, many reals) without the ".0".
-            use std::fmt::Write as _;
-            let _ = write!(self.line, "{}", v as i64);
+            self.line.push_str(self.int.format(v as i64));
         } else {
             self.line.push_str(self.fmt.format(v));
         }
