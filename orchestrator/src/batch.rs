@@ -201,8 +201,19 @@ pub fn sweep(
         )
         .expect("valid template"),
     );
+    let mut jobs = opts.jobs.max(1);
+    if jobs > 1
+        && fmus
+            .iter()
+            .any(|f| f.description.can_be_instantiated_only_once_per_process)
+    {
+        eprintln!(
+            "cosim: warning: an FMU can be instantiated only once per process: running with --jobs 1"
+        );
+        jobs = 1;
+    }
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(opts.jobs.max(1))
+        .num_threads(jobs)
         .build()
         .context("cannot start worker threads")?;
     let rows: Vec<(usize, String, Option<String>)> = pool.install(|| {

@@ -404,6 +404,25 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
     if instances.is_empty() {
         p.push(format!("{file}: no [[instances]]"));
     }
+    for (i, inst) in instances.iter().enumerate() {
+        let once = inst
+            .fmu
+            .description
+            .can_be_instantiated_only_once_per_process;
+        if once
+            && instances[..i]
+                .iter()
+                .any(|o| Arc::ptr_eq(&o.fmu, &inst.fmu))
+        {
+            p.push(format!(
+                "instances[{}] (`{}`): {} can be instantiated only once per process \
+                 (canBeInstantiatedOnlyOncePerProcess), and another instance uses it",
+                i + 1,
+                inst.name,
+                inst.fmu.path.display()
+            ));
+        }
+    }
 
     // --- start values (scenario, then sweep overrides)
     let mut given_start: HashSet<(usize, u32)> = HashSet::new();

@@ -322,3 +322,34 @@ fn toml_errors_name_the_line_and_unknown_keys() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("line 2"));
 }
+
+#[test]
+fn an_fmu_instantiable_once_per_process_cannot_have_two_instances() {
+    let dir = tempdir();
+    let once = rewrite_fmu(&dir.path().join("Once.fmu"), |name, bytes| {
+        if name != "modelDescription.xml" {
+            return Some(bytes);
+        }
+        let xml = String::from_utf8(bytes).unwrap();
+        Some(
+            xml.replace(
+                "canBeInstantiatedOnlyOncePerProcess=\"false\"",
+                "canBeInstantiatedOnlyOncePerProcess=\"true\"",
+            )
+            .into_bytes(),
+        )
+    });
+    let text = format!(
+        "{HEAD}[[instances]]\nname = \"a\"\nfmu = \"{0}\"\n[[instances]]\nname = \"b\"\nfmu = \"{0}\"\n",
+        once.display()
+    );
+    let path = dir.path().join("once.toml");
+    std::fs::write(&path, text).unwrap();
+    let s = Scenario::load(&path).unwrap();
+    let fmus = plan::load_fmus(&s).unwrap();
+    let e = format!("{:#}", plan::build(&s, &fmus, &[]).unwrap_err());
+    assert!(
+        e.contains("instances[2] (`b`)") && e.contains("only once per process"),
+        "{e}"
+    );
+}
