@@ -34,6 +34,7 @@ enum Command {
     },
     /// Run the scenario's [sweep] (the Cartesian product of its parameter lists) in parallel.
     Sweep {
+        /// The scenario file (TOML) with a [sweep] table.
         scenario: PathBuf,
         /// Output directory: runs/<index>-<name>/, summary.csv, sweep.json.
         #[arg(long, short)]
@@ -44,6 +45,7 @@ enum Command {
         /// Run only the runs i with i % N == K - 1 (K from 1 to N), e.g. for a Slurm job array.
         #[arg(long, value_name = "K/N")]
         shard: Option<Shard>,
+        /// Link the models natively instead of going through the FMI C ABI.
         #[arg(long)]
         native: bool,
         /// Instantiate afresh for every run instead of re-using instances with fmi2Reset.
@@ -61,13 +63,20 @@ enum Command {
     },
     /// Show an FMU's variables (causality, variability, type, unit, start), capabilities and
     /// default experiment.
-    Info { fmu: PathBuf },
+    Info {
+        /// The .fmu file.
+        fmu: PathBuf,
+    },
     /// Validate a scenario (and every run of its sweep) without running it.
-    Check { scenario: PathBuf },
+    Check {
+        /// The scenario file (TOML).
+        scenario: PathBuf,
+    },
     /// Time a scenario: FMI mode and (when its models are linked) native mode, alternating;
     /// prints medians, the cost split (each instance's steps vs. the master) and the
     /// FMI/native ratio, and writes bench.json.
     Bench {
+        /// The scenario file (TOML).
         scenario: PathBuf,
         /// Output directory (fmi/, native/, bench.json).
         #[arg(long, short)]
