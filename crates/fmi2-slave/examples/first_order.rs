@@ -170,4 +170,7 @@ impl FirstOrder {
     }
 }
 
+// Not when a test includes this file as a module (for the model type of
+// `fmi2_slave::conformance`): only the example's cdylib exports the C functions.
+#[cfg(not(test))]
 fmi2_slave::export_fmu!(FirstOrder);

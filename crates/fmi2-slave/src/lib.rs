@@ -53,6 +53,8 @@
 
 pub mod abi;
 mod codec;
+#[cfg(feature = "conformance")]
+pub mod conformance;
 mod export;
 pub mod ffi;
 mod fmu_state;

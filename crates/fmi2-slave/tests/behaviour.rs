@@ -33,7 +33,7 @@ fn errors(log: &Log) -> Vec<String> {
 
 #[test]
 fn instantiate_checks() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     // Wrong GUID: NULL and a message.
     let c = lib.instantiate_with(
@@ -86,7 +86,7 @@ fn instantiate_checks() {
 
 #[test]
 fn instance_name_and_format_of_log_messages() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     let c = initialized(&lib, &log, None);
     // The message reaches the logger as the argument of "%s" (checked in the logger), with
@@ -120,7 +120,7 @@ fn instance_name_and_format_of_log_messages() {
 
 #[test]
 fn debug_logging_follows_logging_on_and_categories() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     let c = lib.instantiate(&log, false);
     assert_eq!(lib.setup(c, 0.0, None), OK);
@@ -144,7 +144,7 @@ fn debug_logging_follows_logging_on_and_categories() {
 
 #[test]
 fn variable_rules_and_ranges() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     // Fixed parameter: settable before and during initialization, not after.
     let c = lib.instantiate(&log, false);
@@ -221,7 +221,7 @@ fn variable_rules_and_ranges() {
 
 #[test]
 fn do_step_checks() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     let cases: &[(f64, f64, &str)] = &[
         (0.0, 0.0, "communicationStepSize = 0 must be > 0"),
@@ -246,7 +246,7 @@ fn do_step_checks() {
 
 #[test]
 fn discard_and_status_functions() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     let c = initialized(&lib, &log, None);
     assert_eq!(lib.do_step(c, 0.0, 0.5), OK);
@@ -299,7 +299,7 @@ fn discard_and_status_functions() {
 
 #[test]
 fn fmu_state_errors() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     let c = initialized(&lib, &log, None);
     let mut s: fmi2FMUstate = std::ptr::null_mut();
@@ -373,7 +373,7 @@ fn fmu_state_errors() {
 
 #[test]
 fn reset_restores_start_values() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     let c = initialized(&lib, &log, None);
     assert_eq!(lib.set_real(c, &[vr::K, vr::U], &[7.0, 1.0]), OK);
@@ -395,7 +395,7 @@ fn reset_restores_start_values() {
 
 #[test]
 fn outputs_follow_sets_in_initialization_mode() {
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     let c = lib.instantiate(&log, false);
     assert_eq!(lib.set_real(c, &[vr::Y0, vr::U], &[0.7, 0.1]), OK);

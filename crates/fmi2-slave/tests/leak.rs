@@ -74,7 +74,7 @@ fn no_leak_over_10000_cycles() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(10_000);
-    let lib = Lib::load();
+    let lib = common::lib();
     let log = Log::default();
     for i in 0..100 {
         cycle(&lib, &log, i);

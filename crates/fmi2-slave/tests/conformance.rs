@@ -1,0 +1,78 @@
+//! The conformance harness (`fmi2_slave::conformance`) on the example FMU, the same checks
+//! the product FMUs run: FMU state round trip, 64 instances in 8 threads against a
+//! sequential run, non-finite inputs refused at fmi2SetReal. (The state table is in
+//! `state_table.rs`; the same properties through the `fmi` crate in `fmi_crate.rs`.) The
+//! reference is the FMU itself: restored and concurrent runs must repeat its outputs bit for
+//! bit.
+
+mod common;
+
+use fmi2_slave::conformance::{
+    Scalar, Scenario, check_concurrent_instances, check_fmu_state_round_trip,
+    check_non_finite_inputs,
+};
+
+fn parameters(k: usize) -> Vec<(&'static str, Scalar)> {
+    vec![
+        ("T", Scalar::Real(0.1 + 0.01 * k as f64)),
+        ("k", Scalar::Real(1.0 + 0.1 * k as f64)),
+        ("substeps", Scalar::Integer(1 + (k % 3) as i32)),
+    ]
+}
+
+fn inputs(k: usize, n: usize) -> Vec<(&'static str, f64)> {
+    vec![("u", (n as f64 * 0.01 + k as f64).cos())]
+}
+
+fn scenario(steps: usize) -> Scenario<'static> {
+    Scenario {
+        step: 0.002,
+        steps,
+        parameters: &parameters,
+        inputs: &inputs,
+    }
+}
+
+#[test]
+fn fmu_state_round_trip() {
+    check_fmu_state_round_trip(&common::fmu(), &scenario(20));
+}
+
+#[test]
+fn many_instances_in_threads_match_sequential() {
+    check_concurrent_instances(&common::fmu(), &scenario(500), 64, 8);
+}
+
+#[test]
+fn non_finite_inputs_are_refused_at_set() {
+    assert_eq!(check_non_finite_inputs(&common::fmu(), &scenario(1)), 1);
+}
+
+/// A stale library (another model's table) is refused with the command that rebuilds it.
+#[test]
+#[should_panic(expected = "run `cargo xtask fmu`")]
+fn a_stale_fmu_is_refused() {
+    #[derive(Clone, serde::Serialize, serde::Deserialize)]
+    struct Other;
+    impl fmi2_slave::Model for Other {
+        const MODEL_NAME: &'static str = "FirstOrder";
+        const MODEL_IDENTIFIER: &'static str = "FirstOrder";
+        const DESCRIPTION: &'static str = "not the example";
+        fn variables() -> fmi2_slave::Table<Self> {
+            fmi2_slave::Table::new()
+        }
+        fn new() -> Self {
+            Other
+        }
+        fn exit_initialization(
+            &mut self,
+            _: &fmi2_slave::Experiment,
+        ) -> Result<(), fmi2_slave::ModelError> {
+            Ok(())
+        }
+        fn do_step(&mut self, _: f64, _: f64) -> Result<(), fmi2_slave::StepError> {
+            Ok(())
+        }
+    }
+    fmi2_slave::conformance::Fmu::<Other>::load(&common::example_library());
+}
