@@ -3,7 +3,14 @@ independent second implementation of the master the orchestrator (`cosim`) imple
 
 At each communication point t_k = start + k h: read every output, set every input
 (connections, then sources at t_k), then doStep every instance from t_k.
+
+`closed_loop(run, results)` is the same master driven only by a `cosim run`'s run.json (instances,
+FMU paths, start values, element-wise connections, the list of source-driven inputs), taking the
+source-driven inputs from the columns of its results.csv.
 """
+
+import json
+from pathlib import Path
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -34,6 +41,8 @@ class Instance:
             var = self.vars[n]
             if var.type == "Real":
                 self.slave.setReal([var.valueReference], [float(v)])
+            elif var.type == "String":
+                self.slave.setString([var.valueReference], [str(v)])
             elif var.type == "Boolean":
                 self.slave.setBoolean([var.valueReference], [bool(v)])
             elif var.type == "Enumeration" and isinstance(v, str):
@@ -58,11 +67,11 @@ def vec(name, n):
     return [f"{name}[{i}]" for i in range(1, n + 1)]
 
 
-def start(instances, start_values, t0=0.0):
+def start(instances, start_values, t0=0.0, stop=None):
     """Instantiate, set start values, initialize every instance."""
     for inst in instances:
         inst.slave.instantiate()
-        inst.slave.setupExperiment(startTime=t0)
+        inst.slave.setupExperiment(startTime=t0, stopTime=stop)
         inst.set(start_values.get(inst.name, {}))
         inst.slave.enterInitializationMode()
         inst.slave.exitInitializationMode()
@@ -115,3 +124,92 @@ def minimum_jerk(t, t_start, duration, x_from, x_to):
     vel = d * (30 * s**2 - 60 * s**3 + 30 * s**4) / duration if inside else 0.0 * d
     acc = d * (60 * s - 180 * s**2 + 120 * s**3) / duration**2 if inside else 0.0 * d
     return pos, vel, acc
+
+
+class Group:
+    """Fully qualified variables (`instance.variable`) read or written together: one
+    fmi2Get*/fmi2Set* per instance and type, values as a float array in the given order."""
+
+    def __init__(self, instances, names):
+        self.n = len(names)
+        parts = {}
+        for pos, full in enumerate(names):
+            inst_name, var_name = full.split(".", 1)
+            var = instances[inst_name].vars[var_name]
+            if var.type == "String":
+                raise ValueError(f"{full}: String variables cannot be exchanged")
+            kind = var.type if var.type in ("Real", "Boolean") else "Integer"
+            vrs, poss = parts.setdefault((inst_name, kind), ([], []))
+            vrs.append(var.valueReference)
+            poss.append(pos)
+        self.parts = [(instances[i].slave, kind, vrs, np.array(poss)) for (i, kind), (vrs, poss) in parts.items()]
+
+    def get(self):
+        out = np.empty(self.n)
+        for slave, kind, vrs, pos in self.parts:
+            out[pos] = getattr(slave, "get" + kind)(vrs)
+        return out
+
+    def set(self, values):
+        for slave, kind, vrs, pos in self.parts:
+            if kind == "Real":
+                slave.setReal(vrs, [float(x) for x in values[pos]])
+            elif kind == "Boolean":
+                slave.setBoolean(vrs, [bool(x) for x in values[pos]])
+            else:
+                slave.setInteger(vrs, [int(x) for x in values[pos]])
+
+
+def load_run(out_dir):
+    """run.json and results.csv (by fmpy's read_csv) of a `cosim run --out out_dir`."""
+    from fmpy.util import read_csv
+    out_dir = Path(out_dir)
+    return json.loads((out_dir / "run.json").read_text()), read_csv(str(out_dir / "results.csv"))
+
+
+def closed_loop(run, results):
+    """The Jacobi master from run.json alone; source-driven inputs from results' columns.
+    Returns {column: values at t_0..t_N} for every column of results but time, recorded as
+    cosim records them: outputs read at t_k before the inputs are set, inputs as set at t_k."""
+    instances = {spec["name"]: Instance(spec["fmu"], spec["name"]) for spec in run["instances"]}
+    start(list(instances.values()), {s["name"]: s["start_values"] for s in run["instances"]},
+          run["start"], run["stop"])
+    t0, h = run["start"], run["step"]
+    n = int(round((run["stop"] - t0) / h))
+    if len(results) != n + 1:
+        raise ValueError(f"results has {len(results)} rows, the run {n + 1} communication points")
+    columns = [c for c in results.dtype.names if c != "time"]
+    missing = [s for s in run["sources"] if s not in columns]
+    if missing:
+        raise ValueError(f"source-driven inputs without a results column: {missing}")
+
+    def is_input(full):
+        inst_name, var_name = full.split(".", 1)
+        return instances[inst_name].vars[var_name].causality == "input"
+
+    outputs = [c for c in columns if not is_input(c)]
+    inputs = [c for c in columns if is_input(c)]
+    read = Group(instances, [a for a, _ in run["connections"]] + outputs)
+    write = Group(instances, [b for _, b in run["connections"]])
+    sources = Group(instances, run["sources"])
+    source_table = np.array([results[s] for s in run["sources"]], dtype=float).T
+    readback = Group(instances, inputs)
+    nc = len(run["connections"])
+    out = np.empty((n + 1, len(outputs)))
+    inp = np.empty((n + 1, len(inputs)))
+    try:
+        for k in range(n + 1):
+            values = read.get()
+            write.set(values[:nc])
+            sources.set(source_table[k])
+            out[k] = values[nc:]
+            inp[k] = readback.get()
+            if k == n:
+                break
+            for inst in instances.values():
+                inst.slave.doStep(currentCommunicationPoint=t0 + k * h, communicationStepSize=h)
+    finally:
+        terminate(list(instances.values()))
+    recorded = {c: out[:, i] for i, c in enumerate(outputs)}
+    recorded.update({c: inp[:, i] for i, c in enumerate(inputs)})
+    return recorded
