@@ -24,6 +24,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.simulation import instantiate_fmu
 
 from conftest import fmu_path, root_dir, target_dir
+from container import build_container
 from fmpy_master import closed_loop, load_run
 
 TOL = 1e-12
@@ -83,8 +84,10 @@ def fixed_step_slave(fmu, md, h):
     simulate_fmu steps from t_k = start + k h to t_{k+1} with communicationStepSize
     t_{k+1} - t_k computed in floating point, which differs from h by up to an ulp of t (4992
     of the 5000 steps of paper.toml); cosim passes h. The FMUs integrate over the step they are
-    given, and the plant driven open loop by recorded torques amplifies such a 1e-19 difference
-    to percents within 5 s (see test_fmpy_open_loop_replay). Only that rounding is undone: any
+    given: the plant driven open loop by recorded torques amplifies such a 1e-20 difference (first
+    seen at row 9) to 5 % in dq within 5 s, and its time-driven stiffness steps (env.axis =
+    "time") land one row early (K_env 1200 instead of 2000 at t = 2.5); the controller stays
+    within 3e-13 (measured by test_fmpy_open_loop_replay). Only that rounding is undone: any
     other step size is an error."""
     slave = instantiate_fmu(extract(str(fmu)), md, "CoSimulation")
     do_step = slave.doStep
@@ -164,4 +167,54 @@ def test_fmpy_closed_loop_from_run_json(paper_run):
     assert sorted(got) == sorted(columns)
     assert set(run["sources"]) <= set(columns)
     d = compare("fmpy closed loop from run.json", got, results, columns)
+    assert d <= TOL
+
+
+def test_fmu_toolbox_container_reproduces_the_closed_loop(paper_run, tmp_path):
+    """The toolbox's C container of the two FMUs (Jacobi, the default; every link explicit, no
+    auto input/output/link; step 1 ms; no tolerance), simulated by fmpy with the setpoint
+    columns of results.csv as its inputs, reproduces every recorded output of cosim's run.
+
+    The start values of run.json become START rules, its element-wise connections LINK rules,
+    its sources container inputs (named like the results columns), and every recorded output a
+    container output. The inputs no connection or source drives keep their start values in both
+    masters (the toolbox logs them as "not connected" errors; those are the only ones allowed).
+    The toolbox warns that it cuts the plant -> controller -> plant loop at initialization;
+    cosim exchanges nothing before t0 either: the results agree from row 0."""
+    run, results = paper_run
+    files = {spec["name"]: Path(spec["fmu"]).name for spec in run["instances"]}
+    mds = {spec["name"]: read_model_description(spec["fmu"]) for spec in run["instances"]}
+    rules = []
+    for spec in run["instances"]:
+        for var, value in spec["start_values"].items():
+            text = ("true" if value else "false") if isinstance(value, bool) else repr(value)
+            rules.append(("START", files[spec["name"]], var, text, ""))
+    for a, b in run["connections"]:
+        (ia, va), (ib, vb) = a.split(".", 1), b.split(".", 1)
+        rules.append(("LINK", files[ia], va, files[ib], vb))
+    for source in run["sources"]:
+        inst, var = source.split(".", 1)
+        rules.append(("INPUT", "", source, files[inst], var))
+    outputs = []
+    for column in results.dtype.names[1:]:
+        inst, var = column.split(".", 1)
+        if next(v for v in mds[inst].modelVariables if v.name == var).causality == "output":
+            rules.append(("OUTPUT", files[inst], var, "", column))
+            outputs.append(column)
+    driven = {b for _, b in run["connections"]} | set(run["sources"])
+    undriven = [f"{files[name]}/{v.name}" for name, md in mds.items() for v in md.modelVariables
+                if v.causality == "input" and f"{name}.{v.name}" not in driven]
+    container = build_container(tmp_path / "container", [spec["fmu"] for spec in run["instances"]], rules,
+                                run["step"], name="paper", undriven=undriven)
+
+    t = run["start"] + np.arange(len(results)) * run["step"]
+    table = np.zeros(len(t), dtype=[("time", np.float64)] + [(s, np.float64) for s in run["sources"]])
+    table["time"] = t
+    for source in run["sources"]:
+        table[source] = results[source]
+    result = simulate_fmu(str(container), start_time=run["start"], stop_time=run["stop"], step_size=run["step"],
+                          output_interval=run["step"], input=table, output=outputs)
+    assert np.array_equal(result["time"], t)
+    assert len(outputs) + len(run["sources"]) == len(results.dtype.names) - 1
+    d = compare("toolbox container (Jacobi) simulated by fmpy", result, results, outputs)
     assert d <= TOL

@@ -16,6 +16,7 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
 from conftest import fmu_path
+from container import build_container
 
 TOL = 1e-12
 
@@ -134,21 +135,9 @@ def test_fmu2slave_loop_with_varying_input_and_state_round_trip(fmu):
 def test_fmu_toolbox_container_runs_the_fmu(fmu, tmp_path):
     """The toolbox's C container (fmucontainer) embeds the FMU and drives it through
     fmi2DoStep, fmi2GetRealStatus and fmi2GetBooleanStatus; fmpy simulates the container."""
-    import shutil
-    shutil.copy(fmu, tmp_path / "FirstOrder.fmu")
-    (tmp_path / "c.csv").write_text(
-        "rule;from_fmu;from_port;to_fmu;to_port\n"
-        "FMU;FirstOrder.fmu;;;\n"
-        "INPUT;;u;FirstOrder.fmu;u\n"
-        "OUTPUT;FirstOrder.fmu;y;;y\n"
-    )
-    tool = Path(sys.executable).parent / "fmucontainer"
-    proc = subprocess.run(
-        [str(tool), "-container", "c.csv:0.01", "-fmu-directory", str(tmp_path), "-no-auto-output", "-no-auto-input"],
-        cwd=tmp_path, capture_output=True, text=True)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode == 0 and "ERROR" not in out, out
+    container = build_container(tmp_path, [fmu], [("INPUT", "", "u", "FirstOrder.fmu", "u"),
+                                                  ("OUTPUT", "FirstOrder.fmu", "y", "", "y")], 0.01, name="c")
     inputs = np.array([(0.0, 1.5), (5.0, 1.5)], dtype=[("time", np.float64), ("u", np.float64)])
-    result = simulate_fmu(str(tmp_path / "c.fmu"), stop_time=2.0, output_interval=0.01, input=inputs, output=["y"])
+    result = simulate_fmu(str(container), stop_time=2.0, output_interval=0.01, input=inputs, output=["y"])
     err = np.max(np.abs(result["y"] - closed_form(result["time"], 1.0, 2.0, 1.5, 0.0)))
     assert err < TOL, err
