@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PandaEnvironment"
-  guid="{a643d9a2-643d-8974-aef2-b6747c767450}"
+  guid="{71caacc2-78c0-83e0-89aa-135095ad2d28}"
   description="Franka Emika Panda (Gaz et al. 2019 dynamics and friction, Franka Hand) or a point mass, against a variable-stiffness surface with a force sensor"
   author="hybrid-fmi contributors"
   version="0.1.0"
@@ -538,7 +538,7 @@
     </ScalarVariable>
     <!-- 112 -->
     <ScalarVariable name="solver.substeps" valueReference="291" description="integration sub-steps per communication step (semi-implicit Euler, implicit friction)" causality="parameter" variability="fixed">
-      <Integer min="1" max="10000" start="10"/>
+      <Integer min="1" max="10000" start="1"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -1,8 +1,9 @@
 //! Cost of one 1 ms communication step of the plant, by sub-step count, and of its parts.
 
-use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group, criterion_main};
 use panda::{Data, Panda, Vector7};
-use plant::{ArmState, Plant, PlantInputs, PlantParams, arm_substep, arm_terms};
+use plant::{ArmState, Plant, PlantInputs, PlantParams, arm_acceleration, arm_terms};
+use std::hint::black_box;
 
 fn step(c: &mut Criterion) {
     let mut group = c.benchmark_group("plant");
@@ -28,18 +29,18 @@ fn step(c: &mut Criterion) {
     }
     let model = Panda::gaz2019();
     let mut data = Data::new(&model);
-    let mut state = ArmState {
+    let state = ArmState {
         q: Vector7::from(panda::READY_POSE),
         dq: Vector7::repeat(0.1),
     };
     group.bench_function("arm_terms", |b| {
-        b.iter(|| arm_terms(&model, &mut data, black_box(&state)).unwrap())
+        b.iter(|| arm_terms(&model, &mut data, black_box(&state.q), black_box(&state.dq)).unwrap())
     });
-    arm_terms(&model, &mut data, &state).unwrap();
+    arm_terms(&model, &mut data, &state.q, &state.dq).unwrap();
     let tau = Vector7::zeros();
     let f = panda::Vector6::zeros();
-    group.bench_function("arm_substep_integrate", |b| {
-        b.iter(|| arm_substep(&model, &data, black_box(&mut state), &tau, &f, true, 1e-4).unwrap())
+    group.bench_function("arm_acceleration", |b| {
+        b.iter(|| arm_acceleration(&model, &data, black_box(&state.dq), &tau, &f, true).unwrap())
     });
     group.finish();
 }

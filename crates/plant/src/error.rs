@@ -14,6 +14,12 @@ pub enum PlantError {
     NonFiniteInput { name: String, value: f64 },
     #[error("the integration diverged at t = {t} s: {name} = {value} is beyond physical bounds")]
     Diverged { t: f64, name: String, value: f64 },
+    /// An output came out non-finite (e.g. a sensor noise or surface offset so large that
+    /// the force overflows): the step (or `Plant::new`) fails instead of reporting it.
+    #[error(
+        "output {name} = {value} at t = {t} s is not finite: the parameters or inputs drive the plant beyond its numeric range"
+    )]
+    NonFiniteOutput { t: f64, name: String, value: f64 },
     #[error("step size h = {0} must be finite and > 0")]
     BadStep(f64),
     #[error("robot model: {0}")]

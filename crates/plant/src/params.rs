@@ -57,7 +57,7 @@ pub struct PlantParams {
 
 /// Default sub-steps per communication step: see ARCHITECTURE.md ("Plant integration") for the
 /// measured error that justifies it.
-pub const DEFAULT_SUBSTEPS: i32 = 10;
+pub const DEFAULT_SUBSTEPS: i32 = 1;
 
 impl Default for PlantParams {
     /// The paper task's cell: Panda with hand at the ready pose, friction on, torque

@@ -1,10 +1,13 @@
 //! [`Plant`]: the cell's state, advanced one communication step at a time.
 
 use contact::{Contact, ForceSensor, Surface};
+use nalgebra::Vector1;
 use panda::{CartesianInertia, Data, Panda, Vector3, Vector6, Vector7};
 use serde::{Deserialize, Serialize};
 
-use crate::{ArmState, PlantError, PlantMode, PlantParams, arm_substep, arm_terms};
+use crate::{
+    ArmState, PlantError, PlantMode, PlantParams, arm_acceleration, arm_terms, midpoint_step,
+};
 
 /// Inputs held over a communication step.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -66,6 +69,9 @@ pub struct Plant {
     data: Data,
     surface: Surface,
     state: PlantState,
+    /// `data` holds the arm's terms at the current state (set by the output evaluation,
+    /// reused by the next step's first stage).
+    terms_current: bool,
 }
 
 /// What a [`Plant`] serializes to.
@@ -88,7 +94,7 @@ impl TryFrom<Snapshot> for Plant {
     type Error = PlantError;
     fn try_from(s: Snapshot) -> Result<Self, PlantError> {
         let mut plant = Plant::new(s.params, s.state.time)?;
-        plant.state = s.state;
+        plant.set_state(s.state);
         Ok(plant)
     }
 }
@@ -138,6 +144,7 @@ impl Plant {
             gravity_held: gravity,
         };
         let mut plant = Plant {
+            terms_current: false,
             params,
             model,
             data,
@@ -168,6 +175,7 @@ impl Plant {
     /// Restores a state taken with [`Plant::state`] from a plant with the same parameters.
     pub fn set_state(&mut self, state: PlantState) {
         self.state = state;
+        self.terms_current = false;
     }
 
     /// Advances from the current time by `h` with `inputs` held, in `solver.substeps` equal
@@ -182,6 +190,7 @@ impl Plant {
         let result = self.advance(h, inputs);
         if result.is_err() {
             self.state = before;
+            self.terms_current = false;
         }
         result.map(|()| &self.state.outputs)
     }
@@ -190,74 +199,66 @@ impl Plant {
         let n = self.params.substeps;
         let dt = h / f64::from(n);
         let t0 = self.state.time;
-        // A Franka-like interface adds g(q) of the previous communication point, held over
-        // the step: the state the controller's command (one step of transport delay) was
-        // computed from. So gravity added here or by the controller is the same closed loop.
-        let mut tau = inputs.tau;
-        let mut gravity_now = self.state.gravity_held;
-        for k in 0..n {
-            let t = t0 + f64::from(k) * dt;
-            match self.params.robot_mode {
-                PlantMode::Panda => {
-                    arm_terms(&self.model, &mut self.data, &self.state.arm)?;
-                    if k == 0 {
-                        gravity_now = self.data.gravity;
-                        if self.params.add_gravity {
-                            tau += self.state.gravity_held;
-                        }
-                    }
-                    let f_env = tcp_contact(&self.surface, t, &self.data).wrench;
-                    arm_substep(
-                        &self.model,
-                        &self.data,
-                        &mut self.state.arm,
-                        &tau,
-                        &f_env,
-                        self.params.friction,
-                        dt,
-                    )?;
+        let Plant {
+            params,
+            model,
+            data,
+            surface,
+            state,
+            terms_current,
+        } = self;
+        let mut gravity_now = state.gravity_held;
+        match params.robot_mode {
+            PlantMode::Panda => {
+                // The first stage's terms: those of the last output evaluation when current.
+                if !*terms_current {
+                    arm_terms(model, data, &state.arm.q, &state.arm.dq)?;
                 }
-                PlantMode::PointMass => {
-                    let s = &mut self.state;
-                    let c = self.surface.contact(
-                        t,
-                        &Vector3::new(0.0, 0.0, s.z),
-                        &Vector3::new(0.0, 0.0, s.vz),
-                    );
-                    s.vz += dt * (inputs.f_ctrl[2] + c.wrench[2]) / self.params.mass;
-                    s.z += dt * s.vz;
+                *terms_current = false;
+                gravity_now = data.gravity;
+                // A Franka-like interface adds g(q) of the previous communication point,
+                // held over the step: the state the controller's command (one step of
+                // transport delay) was computed from. So gravity added here or by the
+                // controller is the same closed loop.
+                let mut tau = inputs.tau;
+                if params.add_gravity {
+                    tau += state.gravity_held;
+                }
+                let mut reuse = true;
+                for k in 0..n {
+                    let t = t0 + f64::from(k) * dt;
+                    let arm = &mut state.arm;
+                    midpoint_step(&mut arm.q, &mut arm.dq, t, dt, |t, q, dq| {
+                        if !std::mem::take(&mut reuse) {
+                            arm_terms(model, data, q, dq)?;
+                        }
+                        let f_env = tcp_contact(surface, t, data).wrench;
+                        arm_acceleration(model, data, dq, &tau, &f_env, params.friction)
+                    })?;
+                    check_bounds(params, model, state, t + dt)?;
                 }
             }
-            self.check_bounds(t + dt)?;
+            PlantMode::PointMass => {
+                let m = params.mass;
+                for k in 0..n {
+                    let t = t0 + f64::from(k) * dt;
+                    let (mut z, mut vz) = (Vector1::new(state.z), Vector1::new(state.vz));
+                    midpoint_step(&mut z, &mut vz, t, dt, |t, z, vz| {
+                        let c = surface.contact(
+                            t,
+                            &Vector3::new(0.0, 0.0, z[0]),
+                            &Vector3::new(0.0, 0.0, vz[0]),
+                        );
+                        Ok::<_, PlantError>(Vector1::new((inputs.f_ctrl[2] + c.wrench[2]) / m))
+                    })?;
+                    (state.z, state.vz) = (z[0], vz[0]);
+                    check_bounds(params, model, state, t + dt)?;
+                }
+            }
         }
         self.state.time = t0 + h;
         self.state.gravity_held = gravity_now;
         self.state.outputs = self.measure(h)?;
-        Ok(())
-    }
-
-    fn check_bounds(&self, t: f64) -> Result<(), PlantError> {
-        let diverged = |name: String, value: f64| Err(PlantError::Diverged { t, name, value });
-        match self.params.robot_mode {
-            PlantMode::Panda => {
-                let arm = &self.state.arm;
-                for j in 0..7 {
-                    let bound = DIVERGENCE_FACTOR * self.model.limits.dq_max[j];
-                    if arm.dq[j].is_nan() || arm.dq[j].abs() > bound {
-                        return diverged(format!("dq[{}]", j + 1), arm.dq[j]);
-                    }
-                    if !arm.q[j].is_finite() {
-                        return diverged(format!("q[{}]", j + 1), arm.q[j]);
-                    }
-                }
-            }
-            PlantMode::PointMass => {
-                let s = &self.state;
-                if s.z.is_nan() || s.vz.is_nan() || s.vz.abs() > 1e3 || s.z.abs() > 1e3 {
-                    return diverged("x[3]".into(), s.z);
-                }
-            }
-        }
         Ok(())
     }
 
@@ -268,7 +269,8 @@ impl Plant {
         let (q, dq, x, dx, mx, contact) = match self.params.robot_mode {
             PlantMode::Panda => {
                 let arm = self.state.arm;
-                panda::compute_all_terms(&self.model, &mut self.data, &arm.q, &arm.dq)?;
+                arm_terms(&self.model, &mut self.data, &arm.q, &arm.dq)?;
+                self.terms_current = true;
                 let lambda =
                     panda::cartesian_inertia(&self.data, CartesianInertia::DynamicallyConsistent)?;
                 let contact = tcp_contact(&self.surface, t, &self.data);
@@ -300,7 +302,7 @@ impl Plant {
                 )
             }
         };
-        Ok(PlantOutputs {
+        let outputs = PlantOutputs {
             q,
             dq,
             x,
@@ -310,8 +312,72 @@ impl Plant {
             k_env: contact.k_env(),
             contact: contact.in_contact,
             penetration: contact.penetration,
-        })
+        };
+        check_outputs(t, &outputs)?;
+        Ok(outputs)
     }
+}
+
+/// No output is ever non-finite: the first that is fails the step, named as the FMU calls it.
+fn check_outputs(t: f64, o: &PlantOutputs) -> Result<(), PlantError> {
+    let vectors: [(&str, &[f64]); 7] = [
+        ("q", o.q.as_slice()),
+        ("dq", o.dq.as_slice()),
+        ("x", o.x.as_slice()),
+        ("dx", o.dx.as_slice()),
+        ("Mx", o.mx.as_slice()),
+        ("F_ext", o.f_ext.as_slice()),
+        ("K_env", o.k_env.as_slice()),
+    ];
+    for (name, values) in vectors {
+        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+            return Err(PlantError::NonFiniteOutput {
+                t,
+                name: format!("{name}[{}]", i + 1),
+                value: values[i],
+            });
+        }
+    }
+    if !o.penetration.is_finite() {
+        return Err(PlantError::NonFiniteOutput {
+            t,
+            name: "penetration".into(),
+            value: o.penetration,
+        });
+    }
+    Ok(())
+}
+
+/// Stops a diverging integration: |q'_j| beyond [`DIVERGENCE_FACTOR`] times the velocity
+/// limit, or any non-finite state.
+fn check_bounds(
+    params: &PlantParams,
+    model: &Panda,
+    state: &PlantState,
+    t: f64,
+) -> Result<(), PlantError> {
+    let diverged = |name: String, value: f64| Err(PlantError::Diverged { t, name, value });
+    match params.robot_mode {
+        PlantMode::Panda => {
+            let arm = &state.arm;
+            for j in 0..7 {
+                let bound = DIVERGENCE_FACTOR * model.limits.dq_max[j];
+                if arm.dq[j].is_nan() || arm.dq[j].abs() > bound {
+                    return diverged(format!("dq[{}]", j + 1), arm.dq[j]);
+                }
+                if !arm.q[j].is_finite() {
+                    return diverged(format!("q[{}]", j + 1), arm.q[j]);
+                }
+            }
+        }
+        PlantMode::PointMass => {
+            let s = state;
+            if s.z.is_nan() || s.vz.is_nan() || s.vz.abs() > 1e3 || s.z.abs() > 1e3 {
+                return diverged("x[3]".into(), s.z);
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The contact at the TCP whose kinematics `data` holds.

@@ -105,9 +105,9 @@ fn add_gravity_equals_gravity_in_the_command() {
 }
 
 /// Unforced, frictionless arm in gravity: total energy is conserved by the dynamics, so its
-/// drift measures the integrator; symplectic Euler keeps it bounded and first-order in dt.
+/// drift measures the integrator; the midpoint rule's drift is second order in the step.
 #[test]
-fn energy_drift_of_the_free_arm_is_small_and_first_order() {
+fn energy_drift_of_the_free_arm_is_small_and_second_order() {
     let drift = |substeps: i32| {
         let params = PlantParams {
             friction: false,
@@ -139,13 +139,16 @@ fn energy_drift_of_the_free_arm_is_small_and_first_order() {
         }
         worst
     };
-    let (coarse, fine) = (drift(10), drift(100));
-    println!("energy drift over 0.2 s: {coarse:.3e} J (10 sub-steps), {fine:.3e} J (100)");
-    assert!(coarse < 0.05, "energy drift {coarse} J with 10 sub-steps");
+    let (coarse, fine) = (drift(1), drift(10));
+    println!("energy drift over 0.2 s: {coarse:.3e} J (1 step per ms), {fine:.3e} J (10)");
+    assert!(
+        coarse < 1e-4,
+        "energy drift {coarse} J with one step per ms"
+    );
     let ratio = coarse / fine;
     assert!(
-        (5.0..20.0).contains(&ratio),
-        "first order: drift ratio {ratio} for 10x sub-steps"
+        (50.0..200.0).contains(&ratio),
+        "second order: drift ratio {ratio} for 10x sub-steps"
     );
 }
 
@@ -332,4 +335,66 @@ fn serde_round_trip_continues_identically() {
         .unwrap();
         assert_eq!(a.outputs(), b.outputs());
     }
+}
+
+/// No output is ever non-finite, even for parameters in their declared ranges whose forces
+/// overflow f64. A sensor noise of 1e308 N: each sample of |N(0, 1)| > 1.8 overflows, so
+/// `Plant::new` fails for some seeds (the first sample) and for the others a later step
+/// fails, naming the output and leaving the plant as it was. A surface 1e308 m above the TCP
+/// (an infinite initial contact force) fails `Plant::new`. (Found by the FMU's conformance
+/// probes: before, all of these reported inf or NaN in F_ext with fmi2OK.)
+#[test]
+fn non_finite_outputs_fail_instead_of_being_reported() {
+    let (mut at_new, mut at_step) = (0, 0);
+    for seed in 0..10 {
+        let noisy = PlantParams {
+            sensor_noise: 1e308,
+            sensor_seed: seed,
+            ..PlantParams::default()
+        };
+        let mut plant = match Plant::new(noisy, 0.0) {
+            Ok(plant) => plant,
+            Err(e) => {
+                assert!(
+                    matches!(e, PlantError::NonFiniteOutput { ref name, .. } if name.starts_with("F_ext[")),
+                    "{e}"
+                );
+                at_new += 1;
+                continue;
+            }
+        };
+        for _ in 0..100 {
+            let before = plant.state().clone();
+            match plant.step(H, &PlantInputs::default()) {
+                Ok(out) => assert!(out.f_ext.iter().all(|f| f.is_finite())),
+                Err(e) => {
+                    assert!(
+                        matches!(e, PlantError::NonFiniteOutput { ref name, .. } if name.starts_with("F_ext[")),
+                        "{e}"
+                    );
+                    assert!(e.to_string().contains("is not finite"), "{e}");
+                    assert_eq!(plant.state(), &before, "a failed step changes nothing");
+                    at_step += 1;
+                    break;
+                }
+            }
+        }
+    }
+    assert!(
+        at_new > 0 && at_step > 0,
+        "{at_new} at new, {at_step} at a step"
+    );
+
+    let e = Plant::new(
+        PlantParams {
+            env_offset: 1e308,
+            ..PlantParams::default()
+        },
+        0.0,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(e, PlantError::NonFiniteOutput { ref name, value, .. } if name == "F_ext[3]" && value.is_infinite()),
+        "{e}"
+    );
 }
