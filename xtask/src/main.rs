@@ -2,7 +2,9 @@
 //!
 //! - `cargo xtask test`: the one test command (Rust tests, then the cross-tool tests in `tests/`).
 //! - `cargo xtask fmu`: builds and packs the FMUs into `target/fmu/`.
+//! - `cargo xtask bench`: the end-to-end speed of the paper task.
 
+mod bench;
 mod fmu;
 mod python;
 mod test;
@@ -17,6 +19,8 @@ const USAGE: &str = "usage: cargo xtask <command>
 commands:
   test     run every test: `cargo test --workspace`, then the cross-tool Python tests in tests/
            (sets up a pinned virtual environment under target/ on first use)
+  bench    the paper task's end-to-end speed: cosim (FMI and native) and the fmpy master,
+           measured in one run (target/bench/paper/summary.json)
   fmu      build every FMU in release and write target/fmu/<modelIdentifier>.fmu; fails when a
            checked-in modelDescription.xml differs from the code (`--bless` rewrites them)
 ";
@@ -33,6 +37,7 @@ fn run() -> Result<()> {
     match args.first().map(String::as_str) {
         Some("test") => test::run(&args[1..]),
         Some("fmu") => fmu::run(&args[1..]),
+        Some("bench") => bench::run(&args[1..]),
         Some("-h" | "--help" | "help") | None => {
             print!("{USAGE}");
             Ok(())
@@ -54,7 +59,11 @@ pub fn target_dir() -> PathBuf {
     match std::env::var_os("CARGO_TARGET_DIR") {
         Some(dir) => {
             let dir = PathBuf::from(dir);
-            if dir.is_absolute() { dir } else { root().join(dir) }
+            if dir.is_absolute() {
+                dir
+            } else {
+                root().join(dir)
+            }
         }
         None => root().join("target"),
     }
@@ -70,7 +79,9 @@ pub fn cargo() -> Command {
 /// Runs `cmd`, failing with its command line when it does not exit with 0.
 pub fn run_checked(cmd: &mut Command) -> Result<()> {
     let shown = format!("{cmd:?}");
-    let status = cmd.status().with_context(|| format!("cannot start {shown}"))?;
+    let status = cmd
+        .status()
+        .with_context(|| format!("cannot start {shown}"))?;
     if !status.success() {
         bail!("{shown} failed ({status})");
     }

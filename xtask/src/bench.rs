@@ -1,0 +1,106 @@
+//! `cargo xtask bench`: the end-to-end speed of the paper task (scenarios/paper.toml, 5 s
+//! at 1 kHz), all numbers from one run on this machine: `cosim bench` (FMI and native mode
+//! alternating: wall time, real-time factor, the split between plant, controller and master,
+//! the FMI/native ratio), then the same closed loop under the fmpy master of the cross-tool
+//! tests, for cosim's speed-up over it. Writes target/bench/paper/summary.json.
+
+use std::process::Command;
+
+use anyhow::{Context, Result, bail};
+use serde_json::Value;
+
+use crate::{cargo, fmu, python, root, run_checked, target_dir};
+
+pub fn run(args: &[String]) -> Result<()> {
+    if let Some(a) = args.first() {
+        bail!("cargo xtask bench: unknown argument `{a}` (usage: cargo xtask bench)");
+    }
+    let venv = python::ensure()?;
+    fmu::build_all(&venv, false)?;
+    let mut build = cargo();
+    build.args(["build", "--release", "-p", "orchestrator"]);
+    fmu::bindgen_env(&mut build, &venv);
+    run_checked(&mut build).context("building cosim")?;
+
+    let out = target_dir().join("bench/paper");
+    let scenario = scenario_for_target()?;
+    let cosim = target_dir().join("release/cosim");
+    let bench = Command::new(&cosim)
+        .args(["bench", "--repeat", "5", "--out"])
+        .arg(&out)
+        .arg(&scenario)
+        .output()
+        .with_context(|| format!("running {}", cosim.display()))?;
+    if !bench.status.success() {
+        bail!(
+            "cosim bench failed:\n{}",
+            String::from_utf8_lossy(&bench.stderr)
+        );
+    }
+    let b: Value = serde_json::from_slice(&bench.stdout).context("cosim bench's JSON")?;
+
+    let fmpy = Command::new(venv.python())
+        .arg(root().join("tests/bench_fmpy_master.py"))
+        .arg(out.join("fmi"))
+        .arg("3")
+        .current_dir(root().join("tests"))
+        .output()
+        .context("running the fmpy master")?;
+    if !fmpy.status.success() {
+        bail!(
+            "the fmpy master failed:\n{}",
+            String::from_utf8_lossy(&fmpy.stderr)
+        );
+    }
+    let f: Value = serde_json::from_slice(&fmpy.stdout).context("the fmpy master's JSON")?;
+
+    let num = |v: &Value, path: &[&str]| -> Result<f64> {
+        path.iter()
+            .try_fold(v, |v, k| v.get(k))
+            .and_then(Value::as_f64)
+            .with_context(|| format!("missing {}", path.join(".")))
+    };
+    let split = |mode: &str, name: &str| -> Result<f64> {
+        b[mode]["do_step"]
+            .as_array()
+            .and_then(|a| a.iter().find(|e| e[0] == name))
+            .and_then(|e| e[1].as_f64())
+            .with_context(|| format!("missing {mode}.do_step {name}"))
+    };
+    let steps = num(&b, &["steps"])?;
+    let fmi_wall = num(&b, &["fmi", "wall_time"])?;
+    let fmpy_wall = num(&f, &["wall_s"])?;
+    let us = |s: f64| s / steps * 1e6;
+    let summary = serde_json::json!({
+        "scenario": "scenarios/paper.toml",
+        "steps": steps,
+        "fmi": {
+            "wall_s": fmi_wall,
+            "real_time_factor": num(&b, &["fmi", "real_time_factor"])?,
+            "us_per_step": { "plant": us(split("fmi", "plant")?), "controller": us(split("fmi", "controller")?),
+                             "master": us(num(&b, &["fmi", "master"])?) },
+        },
+        "native": { "wall_s": num(&b, &["native", "wall_time"])?, "real_time_factor": num(&b, &["native", "real_time_factor"])? },
+        "fmi_over_native": num(&b, &["fmi_over_native"])?,
+        "identical_results": b["identical_results"],
+        "fmpy_master_wall_s": fmpy_wall,
+        "speedup_over_fmpy": fmpy_wall / fmi_wall,
+    });
+    std::fs::write(
+        out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?,
+    )?;
+    println!("{}", serde_json::to_string_pretty(&summary)?);
+    Ok(())
+}
+
+/// scenarios/paper.toml, with its FMU paths pointed at this target directory's FMUs.
+fn scenario_for_target() -> Result<std::path::PathBuf> {
+    let text = std::fs::read_to_string(root().join("scenarios/paper.toml"))?;
+    let fmu_dir = target_dir().join("fmu");
+    let text = text.replace("\"../target/fmu/", &format!("\"{}/", fmu_dir.display()));
+    let path = target_dir().join("bench/paper.toml");
+    std::fs::create_dir_all(target_dir().join("bench"))?;
+    std::fs::write(&path, text)?;
+    Ok(path)
+}
