@@ -360,14 +360,24 @@ fn check_bounds(
     match params.robot_mode {
         PlantMode::Panda => {
             let arm = &state.arm;
-            for j in 0..7 {
-                let bound = DIVERGENCE_FACTOR * model.limits.dq_max[j];
-                if arm.dq[j].is_nan() || arm.dq[j].abs() > bound {
-                    return diverged(format!("dq[{}]", j + 1), arm.dq[j]);
+            // The joint furthest beyond its bound: a huge torque on one joint drags the
+            // others along through M^-1 within one step, and the message should name it.
+            let excess = |j: usize| {
+                let ratio = arm.dq[j].abs() / (DIVERGENCE_FACTOR * model.limits.dq_max[j]);
+                if arm.dq[j].is_nan() {
+                    f64::INFINITY
+                } else {
+                    ratio
                 }
-                if !arm.q[j].is_finite() {
-                    return diverged(format!("q[{}]", j + 1), arm.q[j]);
-                }
+            };
+            if let Some(j) = (0..7)
+                .filter(|&j| excess(j) > 1.0)
+                .max_by(|&a, &b| excess(a).total_cmp(&excess(b)))
+            {
+                return diverged(format!("dq[{}]", j + 1), arm.dq[j]);
+            }
+            if let Some(j) = (0..7).find(|&j| !arm.q[j].is_finite()) {
+                return diverged(format!("q[{}]", j + 1), arm.q[j]);
             }
         }
         PlantMode::PointMass => {

@@ -398,3 +398,30 @@ fn non_finite_outputs_fail_instead_of_being_reported() {
         "{e}"
     );
 }
+
+/// A diverging step names the joint furthest beyond its velocity bound (relative to it): 1e5
+/// N.m on the base or the wrist joint alone blames that joint, although within one step it
+/// drags the other joints beyond their bounds too (through M^-1). (Not a law: on joint 4 the
+/// coupling makes joint 6 the fastest.)
+#[test]
+fn divergence_names_the_driven_joint() {
+    for j in [0, 6] {
+        let mut plant = Plant::new(PlantParams::default(), 0.0).unwrap();
+        let mut tau = Vector7::zeros();
+        tau[j] = 1e5;
+        let e = plant
+            .step(
+                H,
+                &PlantInputs {
+                    tau,
+                    ..Default::default()
+                },
+            )
+            .unwrap_err();
+        assert!(
+            matches!(e, PlantError::Diverged { ref name, .. } if *name == format!("dq[{}]", j + 1)),
+            "tau[{}] = 1e5: {e}",
+            j + 1
+        );
+    }
+}
