@@ -2,9 +2,11 @@
 //!
 //! 1. the pinned Python environment (it also provides libclang for bindgen when the system
 //!    has none);
-//! 2. `cargo test --workspace` (unit, property and integration tests; builds the examples the
+//! 2. `cargo xtask fmu`: the FMUs in release, packed into `target/fmu/`, before the Rust
+//!    tests: the FMU crates' own tests (`fmu/*/tests/`) load these shipped binaries through
+//!    their C ABI (and fail, telling you to run `cargo xtask fmu`, when they are missing);
+//! 3. `cargo test --workspace` (unit, property and integration tests; builds the examples the
 //!    cross-tool tests drive);
-//! 3. `cargo xtask fmu`: the FMUs in release, packed into `target/fmu/` for the next step;
 //! 4. the cross-tool tests in `tests/` with pytest (Pinocchio, fmpy, ...).
 //!
 //! Nothing is skipped silently: a missing tool is an error that says what to install.
@@ -16,12 +18,12 @@ use crate::{cargo, fmu, python, root, run_checked, target_dir};
 pub fn run(args: &[String]) -> Result<()> {
     let venv = python::ensure()?;
 
+    fmu::build_all(&venv, false)?;
+
     let mut cmd = cargo();
     cmd.args(["test", "--workspace"]);
     fmu::bindgen_env(&mut cmd, &venv);
     run_checked(&mut cmd)?;
-
-    fmu::build_all(&venv, false)?;
 
     let mut pytest = std::process::Command::new(venv.python());
     pytest

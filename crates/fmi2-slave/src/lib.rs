@@ -46,6 +46,11 @@
 //!    `modelDescription/<Id>.xml`, `cargo xtask fmu` then fails whenever it is out of date.
 //! 3. One test in the crate, so `cargo test` catches the drift too:
 //!    `fmi2_slave::golden::assert_model_description::<Model>(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/<Id>.xml"));`
+//! 4. The reliability tests of the shipped binary: with the dev-dependency
+//!    `fmi2-slave = { features = ["conformance"] }`, call the checks of `fmi2_slave::conformance` on
+//!    `conformance::Fmu::<Model>::built()` (state table, FMU state round trip, concurrent
+//!    instances, non-finite inputs) and write the model's failure cases with
+//!    `conformance::Instance::expect`; see `fmu/*/tests/`.
 //!
 //! Vectors: `t.reals(vr0, "q", 7, |m: &mut M, i| &mut m.q[i])` declares `q[1]`..`q[7]` with
 //! value references `vr0..vr0+7`; enumerations: [`fmi_enum!`] for an enum declared here,

@@ -1,0 +1,105 @@
+//! The reliability tests of the export layer on the shipped PandaEnvironment.fmu
+//! (`target/fmu/PandaEnvironment.fmu` from `cargo xtask fmu`), through its C ABI with
+//! `fmi2_slave::conformance`: the state machine table, FMU state round trip, 64 instances in
+//! 8 threads against a sequential run, and non-finite inputs. The references are the FMI
+//! 2.0.4 standard's state table and the FMU itself (restored or sequential runs must repeat
+//! its outputs bit for bit).
+
+use std::sync::OnceLock;
+
+use fmi2_slave::conformance::{
+    Fmu, Hooks, NonFinite, Scalar, Scenario, check_concurrent_instances,
+    check_fmu_state_round_trip, check_non_finite_inputs, check_state_table,
+    native_non_finite_inputs,
+};
+use panda_environment::PandaEnvironment;
+
+fn fmu() -> &'static Fmu<PandaEnvironment> {
+    static FMU: OnceLock<Fmu<PandaEnvironment>> = OnceLock::new();
+    FMU.get_or_init(Fmu::built)
+}
+
+const TAU: [&str; 7] = [
+    "tau[1]", "tau[2]", "tau[3]", "tau[4]", "tau[5]", "tau[6]", "tau[7]",
+];
+
+/// Instance k: gravity added by the plant on even k (the arm is held, the torques move it),
+/// friction off on every third, sensor noise with seed k; a torque pattern of a few N.m,
+/// different per instance and joint.
+fn parameters(k: usize) -> Vec<(&'static str, Scalar)> {
+    vec![
+        ("add_gravity", Scalar::Boolean(k.is_multiple_of(2))),
+        ("friction", Scalar::Boolean(k % 3 != 1)),
+        ("sensor.noise", Scalar::Real(0.05 * (k % 3) as f64)),
+        ("sensor.seed", Scalar::Integer(k as i32)),
+        ("sensor.cutoff", Scalar::Real(100.0)),
+    ]
+}
+
+fn inputs(k: usize, n: usize) -> Vec<(&'static str, f64)> {
+    TAU.iter()
+        .enumerate()
+        .map(|(j, name)| {
+            let amplitude = if j < 4 { 3.0 } else { 0.5 };
+            (
+                *name,
+                amplitude * (0.05 * n as f64 + 0.7 * k as f64 + j as f64).sin(),
+            )
+        })
+        .collect()
+}
+
+fn scenario(steps: usize) -> Scenario<'static> {
+    Scenario {
+        step: 1e-3,
+        steps,
+        parameters: &parameters,
+        inputs: &inputs,
+    }
+}
+
+/// Every function in every reachable state (the plant never discards a step and has no
+/// panic hook: five states).
+#[test]
+fn every_function_in_every_reachable_state() {
+    let report = check_state_table(fmu(), &Hooks::default());
+    assert_eq!(report.states.len(), 5);
+    assert_eq!(
+        report.cells,
+        5 * (fmi2_slave::state::Function::ALL.len() - 2)
+    );
+}
+
+#[test]
+fn fmu_state_round_trip() {
+    check_fmu_state_round_trip(fmu(), &scenario(40));
+}
+
+#[test]
+fn sixty_four_instances_in_eight_threads_match_sequential() {
+    check_concurrent_instances(fmu(), &scenario(25), 64, 8);
+}
+
+/// NaN or inf into every Real input through the C ABI is refused at fmi2SetReal naming the
+/// input; the outputs stay finite.
+#[test]
+fn non_finite_inputs_are_refused_at_set() {
+    assert_eq!(check_non_finite_inputs(fmu(), &scenario(1)), 7 + 6);
+}
+
+/// Behind the C layer, the plant itself refuses a NaN in any of tau and F_ctrl (both are
+/// checked whatever the mode) with the input's name, and is left as it was.
+#[test]
+fn the_plant_refuses_non_finite_inputs_itself() {
+    let outcomes = native_non_finite_inputs::<PandaEnvironment>(&scenario(1));
+    assert_eq!(outcomes.len(), 13);
+    for (name, outcome) in outcomes {
+        match outcome {
+            NonFinite::Rejected(msg) => assert!(
+                msg.contains(&format!("input {name} = NaN is not finite")),
+                "{name}: {msg}"
+            ),
+            NonFinite::Ignored => panic!("NaN in `{name}` was accepted"),
+        }
+    }
+}
