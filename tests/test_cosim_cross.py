@@ -85,9 +85,10 @@ def fixed_step_slave(fmu, md, h):
     t_{k+1} - t_k computed in floating point, which differs from h by up to an ulp of t (4992
     of the 5000 steps of paper.toml); cosim passes h. The FMUs integrate over the step they are
     given: the plant driven open loop by recorded torques amplifies such a 1e-20 difference (first
-    seen at row 9) to 5 % in dq within 5 s, and its time-driven stiffness steps (env.axis =
-    "time") land one row early (K_env 1200 instead of 2000 at t = 2.5); the controller stays
-    within 3e-13 (measured by test_fmpy_open_loop_replay). Only that rounding is undone: any
+    seen at row 9) to far above 1e-12 in q and dq within 5 s (up to 5 % in dq, 2026-12-13), and
+    its time-driven stiffness steps (env.axis = "time") land one row early (K_env 1200 instead of
+    2000 at t = 2.5); the controller stays within 3e-13 (both measured, printed, by
+    test_fmpy_open_loop_replay). Only that rounding is undone: any
     other step size is an error."""
     slave = instantiate_fmu(extract(str(fmu)), md, "CoSimulation")
     do_step = slave.doStep
