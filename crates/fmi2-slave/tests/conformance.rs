@@ -76,3 +76,24 @@ fn a_stale_fmu_is_refused() {
     }
     fmi2_slave::conformance::Fmu::<Other>::load(&common::example_library());
 }
+
+/// A product FMU that was not built is an error with the command that builds it, never a
+/// skipped test.
+#[test]
+#[should_panic(expected = "is missing: run `cargo xtask fmu` first")]
+fn a_missing_fmu_is_an_error() {
+    fmi2_slave::conformance::built_fmu("NoSuchFmu");
+}
+
+/// The target directory the harness finds is the one this test runs from.
+#[test]
+fn the_target_dir_holds_this_test() {
+    let exe = std::env::current_exe().unwrap();
+    let dir = fmi2_slave::conformance::target_dir();
+    assert!(
+        exe.starts_with(&dir) && exe.parent().unwrap().parent().unwrap().parent() == Some(&dir),
+        "{} is not in {}/<profile>/deps",
+        exe.display(),
+        dir.display()
+    );
+}

@@ -76,19 +76,15 @@ pub const DISCARD: u32 = 2;
 pub const ERROR: u32 = 3;
 pub const FATAL: u32 = 4;
 
-/// The cargo target directory of the running test: `CARGO_TARGET_DIR` when set (relative to
-/// the current directory), else the ancestor of the test executable that holds cargo's
-/// `CACHEDIR.TAG` (`target/` also with `--target <triple>`), else `target/<profile>/deps/..`.
+/// The cargo target directory of the running test: `CARGO_TARGET_DIR` when set to an
+/// absolute path; else (unset, or relative to wherever cargo was started, which a test
+/// cannot know) the ancestor of the test executable that holds cargo's `CACHEDIR.TAG`
+/// (`target/` also with `--target <triple>`), else `target/<profile>/deps/..`.
 pub fn target_dir() -> PathBuf {
-    if let Some(dir) = std::env::var_os("CARGO_TARGET_DIR") {
-        let dir = PathBuf::from(dir);
-        return if dir.is_absolute() {
-            dir
-        } else {
-            std::env::current_dir()
-                .expect("current directory")
-                .join(dir)
-        };
+    if let Some(dir) = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from)
+        && dir.is_absolute()
+    {
+        return dir;
     }
     let exe = std::env::current_exe().expect("test executable path");
     if let Some(dir) = exe
