@@ -51,7 +51,9 @@ pub fn run(args: &[String]) -> Result<()> {
     for a in args {
         match a.as_str() {
             "--bless" => bless = true,
-            other => bail!("cargo xtask fmu: unknown argument `{other}` (usage: cargo xtask fmu [--bless])"),
+            other => bail!(
+                "cargo xtask fmu: unknown argument `{other}` (usage: cargo xtask fmu [--bless])"
+            ),
         }
     }
     let venv = python::ensure()?;
@@ -94,7 +96,11 @@ fn library(fmu: &Fmu, target: &Path) -> PathBuf {
         Some(ex) => (release.join("examples"), ex.replace('-', "_")),
         None => (release, fmu.package.replace('-', "_")),
     };
-    dir.join(format!("{}{name}{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX))
+    dir.join(format!(
+        "{}{name}{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ))
 }
 
 /// Builds, checks and packs every FMU of [`FMUS`]; returns the written .fmu paths.
@@ -118,7 +124,8 @@ pub fn build_all(venv: &python::Venv, bless: bool) -> Result<Vec<PathBuf>> {
     let mut stale = Vec::new();
     for fmu in FMUS {
         let lib = library(fmu, &target_dir());
-        let (path, described) = fmi2_slave::pack::write_fmu(&lib, &out_dir).map_err(anyhow::Error::msg)?;
+        let (path, described) =
+            fmi2_slave::pack::write_fmu(&lib, &out_dir).map_err(anyhow::Error::msg)?;
         let golden = root().join(fmu.golden);
         match fmi2_slave::golden::check(&described.model_description, &golden, bless) {
             Ok(()) if bless => eprintln!("xtask: wrote {}", golden.display()),

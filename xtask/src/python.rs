@@ -36,21 +36,29 @@ impl Venv {
 }
 
 fn system_libclang() -> bool {
-    let roots = ["/usr/lib", "/usr/lib/x86_64-linux-gnu", "/usr/lib64", "/usr/local/lib"];
+    let roots = [
+        "/usr/lib",
+        "/usr/lib/x86_64-linux-gnu",
+        "/usr/lib64",
+        "/usr/local/lib",
+    ];
     let has_lib = |dir: &std::path::Path| {
         std::fs::read_dir(dir).is_ok_and(|rd| {
             rd.flatten().any(|e| {
                 let name = e.file_name().to_string_lossy().into_owned();
                 // libclang.so, libclang.so.14, libclang-14.so.1; not libclang-cpp.
                 name.starts_with("libclang.so")
-                    || name.strip_prefix("libclang-").is_some_and(|v| v.starts_with(|c: char| c.is_ascii_digit()))
+                    || name
+                        .strip_prefix("libclang-")
+                        .is_some_and(|v| v.starts_with(|c: char| c.is_ascii_digit()))
             })
         })
     };
     roots.iter().any(|r| has_lib(r.as_ref()))
         || std::fs::read_dir("/usr/lib").is_ok_and(|rd| {
             rd.flatten().any(|e| {
-                e.file_name().to_string_lossy().starts_with("llvm-") && has_lib(&e.path().join("lib"))
+                e.file_name().to_string_lossy().starts_with("llvm-")
+                    && has_lib(&e.path().join("lib"))
             })
         })
 }
@@ -60,7 +68,9 @@ pub fn ensure() -> Result<Venv> {
     let requirements = root().join("tests/requirements.txt");
     let wanted = std::fs::read_to_string(&requirements)
         .with_context(|| format!("cannot read {}", requirements.display()))?;
-    let venv = Venv { dir: target_dir().join("venv") };
+    let venv = Venv {
+        dir: target_dir().join("venv"),
+    };
     let stamp = venv.dir.join("requirements.installed");
     if std::fs::read_to_string(&stamp).is_ok_and(|s| s == wanted) && venv.python().exists() {
         return Ok(venv);
@@ -68,11 +78,17 @@ pub fn ensure() -> Result<Venv> {
 
     let python = std::env::var_os("PYTHON").unwrap_or_else(|| "python3".into());
     let python_shown = PathBuf::from(&python).display().to_string();
-    eprintln!("xtask: setting up the pinned Python environment in {}", venv.dir.display());
+    eprintln!(
+        "xtask: setting up the pinned Python environment in {}",
+        venv.dir.display()
+    );
     if venv.dir.exists() {
         std::fs::remove_dir_all(&venv.dir)?;
     }
-    let created = Command::new(&python).args(["-m", "venv"]).arg(&venv.dir).status();
+    let created = Command::new(&python)
+        .args(["-m", "venv"])
+        .arg(&venv.dir)
+        .status();
     match created {
         Ok(s) if s.success() => {}
         Ok(_) => bail!(
@@ -86,7 +102,14 @@ pub fn ensure() -> Result<Venv> {
     }
     run_checked(
         Command::new(venv.python())
-            .args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "-r"])
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--disable-pip-version-check",
+                "-q",
+                "-r",
+            ])
             .arg(&requirements),
     )
     .context("installing the pinned Python test dependencies (needs PyPI)")?;

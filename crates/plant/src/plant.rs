@@ -178,6 +178,12 @@ impl Plant {
         self.terms_current = false;
     }
 
+    /// Sets the plant's clock, e.g. to the master's communication point t_k = t0 + k h, so
+    /// that a time-driven stiffness profile sees t_k itself rather than a sum of steps.
+    pub fn set_time(&mut self, t: f64) {
+        self.state.time = t;
+    }
+
     /// Advances from the current time by `h` with `inputs` held, in `solver.substeps` equal
     /// sub-steps, then samples the sensor.
     pub fn step(&mut self, h: f64, inputs: &PlantInputs) -> Result<&PlantOutputs, PlantError> {

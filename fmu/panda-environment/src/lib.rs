@@ -239,11 +239,14 @@ impl Model for PandaEnvironment {
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), StepError> {
+    /// One communication step from the master's time `t` (its clock replaces the plant's, so
+    /// time-driven profiles see t = t0 + k h exactly, without a sum of steps).
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
         let plant = self
             .plant
             .as_mut()
             .ok_or_else(|| StepError::Error("the plant is not initialized".into()))?;
+        plant.set_time(t);
         match plant.step(h, &self.inputs) {
             Ok(outputs) => {
                 self.outputs = *outputs;
