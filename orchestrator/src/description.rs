@@ -6,91 +6,8 @@ use std::collections::HashMap;
 
 use anyhow::{Context, Result, bail};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    Enumeration,
-}
-
-impl VarType {
-    pub fn name(self) -> &'static str {
-        match self {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-            VarType::String => "String",
-            VarType::Enumeration => "Enumeration",
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-impl Causality {
-    fn parse(s: &str) -> Option<Causality> {
-        Some(match s {
-            "parameter" => Causality::Parameter,
-            "calculatedParameter" => Causality::CalculatedParameter,
-            "input" => Causality::Input,
-            "output" => Causality::Output,
-            "local" => Causality::Local,
-            "independent" => Causality::Independent,
-            _ => return None,
-        })
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-impl Variability {
-    fn parse(s: &str) -> Option<Variability> {
-        Some(match s {
-            "constant" => Variability::Constant,
-            "fixed" => Variability::Fixed,
-            "tunable" => Variability::Tunable,
-            "discrete" => Variability::Discrete,
-            "continuous" => Variability::Continuous,
-            _ => return None,
-        })
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            Variability::Constant => "constant",
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
+/// The attribute enums of a ScalarVariable, one definition shared with the exporter.
+pub use fmi2_slave::{Causality, Type as VarType, Variability};
 
 /// A `start` attribute, typed.
 #[derive(Clone, Debug, PartialEq)]
@@ -311,27 +228,22 @@ impl ModelDescription {
             let causality = match sv.attribute("causality") {
                 None => Causality::Local,
                 Some(c) => {
-                    Causality::parse(c).with_context(|| format!("{what}: causality=\"{c}\""))?
+                    Causality::from_name(c).with_context(|| format!("{what}: causality=\"{c}\""))?
                 }
             };
             let elem = sv
                 .children()
                 .find(|n| n.is_element())
                 .with_context(|| format!("{what}: no type element (Real, Integer, ...)"))?;
-            let ty = match elem.tag_name().name() {
-                "Real" => VarType::Real,
-                "Integer" => VarType::Integer,
-                "Boolean" => VarType::Boolean,
-                "String" => VarType::String,
-                "Enumeration" => VarType::Enumeration,
-                other => bail!("{what}: unknown type element <{other}>"),
+            let ty = match VarType::from_name(elem.tag_name().name()) {
+                Some(ty) => ty,
+                None => bail!("{what}: unknown type element <{}>", elem.tag_name().name()),
             };
             let variability = match sv.attribute("variability") {
                 None if ty == VarType::Real => Variability::Continuous,
                 None => Variability::Discrete,
-                Some(v) => {
-                    Variability::parse(v).with_context(|| format!("{what}: variability=\"{v}\""))?
-                }
+                Some(v) => Variability::from_name(v)
+                    .with_context(|| format!("{what}: variability=\"{v}\""))?,
             };
             let declared_type = elem.attribute("declaredType").map(str::to_string);
             let unit = elem.attribute("unit").map(str::to_string).or_else(|| {

@@ -48,6 +48,21 @@ pub enum Initial {
 }
 
 impl Causality {
+    /// Every value, in declaration order.
+    pub const ALL: &'static [Causality] = &[
+        Causality::Parameter,
+        Causality::CalculatedParameter,
+        Causality::Input,
+        Causality::Output,
+        Causality::Local,
+        Causality::Independent,
+    ];
+
+    /// The value whose XML name is `name` (the inverse of [`Causality::name`]).
+    pub fn from_name(name: &str) -> Option<Causality> {
+        Self::ALL.iter().copied().find(|v| v.name() == name)
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             Causality::Parameter => "parameter",
@@ -61,6 +76,20 @@ impl Causality {
 }
 
 impl Variability {
+    /// Every value, in declaration order.
+    pub const ALL: &'static [Variability] = &[
+        Variability::Constant,
+        Variability::Fixed,
+        Variability::Tunable,
+        Variability::Discrete,
+        Variability::Continuous,
+    ];
+
+    /// The value whose XML name is `name` (the inverse of [`Variability::name`]).
+    pub fn from_name(name: &str) -> Option<Variability> {
+        Self::ALL.iter().copied().find(|v| v.name() == name)
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             Variability::Constant => "constant",
@@ -326,6 +355,20 @@ pub enum Type {
 }
 
 impl Type {
+    /// Every value, in declaration order.
+    pub const ALL: &'static [Type] = &[
+        Type::Real,
+        Type::Integer,
+        Type::Boolean,
+        Type::String,
+        Type::Enumeration,
+    ];
+
+    /// The value whose XML name is `name` (the inverse of [`Type::name`]).
+    pub fn from_name(name: &str) -> Option<Type> {
+        Self::ALL.iter().copied().find(|v| v.name() == name)
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             Type::Real => "Real",
