@@ -17,8 +17,9 @@ use serde_json::json;
 use toml::Value as Toml;
 
 use crate::fmu::Fmu;
+use crate::hook::{Hook, summary_fields};
 use crate::plan;
-use crate::run::{self, Mode};
+use crate::run::{self, Mode, RunMetrics};
 use crate::scenario::{Scenario, flatten};
 
 /// A shard `K/N` (1 <= K <= N).
@@ -137,11 +138,11 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-fn summary_header(params: &[(String, Vec<Toml>)]) -> String {
+fn summary_header(params: &[(String, Vec<Toml>)], metrics: &[String]) -> String {
     let mut cols = vec!["run".to_string(), "name".to_string()];
     cols.extend(params.iter().map(|(k, _)| k.clone()));
     cols.push("status".into());
-    cols.extend(crate::metrics::SUMMARY.iter().map(|s| s.to_string()));
+    cols.extend(metrics.iter().cloned());
     cols.iter()
         .map(|c| csv_field(c))
         .collect::<Vec<_>>()
@@ -159,23 +160,31 @@ pub struct SweepOptions {
     pub progress: bool,
 }
 
-/// The result of a sweep: how many runs failed.
-pub struct SweepReport {
+/// The result of a sweep: the runs' metrics (by index, `None` for a run that could not
+/// start) and which runs failed.
+pub struct SweepReport<M> {
     pub runs: usize,
     pub failed: Vec<(usize, String)>,
+    pub metrics: Vec<(usize, Option<RunMetrics<M>>)>,
 }
 
-pub fn sweep(
+/// Runs the sweep of `scenario` into `out`; `hook` adds its probes to every run and its
+/// summary columns to summary.csv.
+pub fn sweep<H: Hook>(
     scenario: &Scenario,
     fmus: &[Arc<Fmu>],
     out: &Path,
     opts: &SweepOptions,
-) -> Result<SweepReport> {
+    hook: &H,
+) -> Result<SweepReport<H::Metrics>> {
     let params = parameters(scenario)?;
     let all = runs(&params);
+    let probes = hook.probes(scenario, fmus);
+    let (metric_columns, empty_metrics) = summary_fields(&H::Summary::default())?;
+    let empty_metrics: Vec<String> = empty_metrics.iter().map(|_| String::new()).collect();
     // Validate every run before starting any (cheap: no FMU is instantiated).
     for r in &all {
-        let p = plan::build(scenario, fmus, &r.values)
+        let p = plan::build(scenario, fmus, &r.values, &probes)
             .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
         if r.index == 0 {
             for w in &p.warnings {
@@ -216,48 +225,53 @@ pub fn sweep(
         .num_threads(jobs)
         .build()
         .context("cannot start worker threads")?;
-    let rows: Vec<(usize, String, Option<String>)> = pool.install(|| {
+    type Row<M> = (usize, String, Option<String>, Option<RunMetrics<M>>);
+    let rows: Vec<Row<H::Metrics>> = pool.install(|| {
         selected
             .par_iter()
             .map(|r| {
                 let dir = out.join("runs").join(format!("{:04}-{}", r.index, r.name));
-                let result = plan::build(scenario, fmus, &r.values)
-                    .and_then(|p| run::execute(&p, opts.mode, &dir, opts.reuse));
+                let result = plan::build(scenario, fmus, &r.values, &probes)
+                    .and_then(|p| run::execute(&p, opts.mode, &dir, opts.reuse, hook));
                 let mut values: Vec<String> = vec![r.index.to_string(), csv_field(&r.name)];
                 values.extend(r.values.iter().map(|(_, v)| csv_field(&show(v))));
-                let (status, metrics, error) = match result {
-                    Ok(rep) => match rep.error {
-                        None => ("ok", crate::metrics::summary_values(&rep.metrics), None),
-                        Some(e) => (
-                            "error",
-                            crate::metrics::summary_values(&rep.metrics),
-                            Some(format!("{e:#}")),
-                        ),
-                    },
-                    Err(e) => (
-                        "error",
-                        vec![String::new(); crate::metrics::SUMMARY.len()],
-                        Some(format!("{e:#}")),
+                let (status, error, metrics) = match result {
+                    Ok(rep) => (
+                        if rep.error.is_none() { "ok" } else { "error" },
+                        rep.error.map(|e| format!("{e:#}")),
+                        Some(rep.metrics),
                     ),
+                    Err(e) => ("error", Some(format!("{e:#}")), None),
                 };
                 values.push(status.into());
-                values.extend(metrics);
+                match metrics.as_ref().map(|m| summary_fields(&hook.summary(&m.metrics))) {
+                    Some(Ok((_, fields))) => {
+                        values.extend(fields.iter().map(|f| csv_field(f)));
+                    }
+                    Some(Err(e)) => {
+                        eprintln!("cosim: warning: run {}: summary: {e:#}", r.index);
+                        values.extend(empty_metrics.iter().cloned());
+                    }
+                    None => values.extend(empty_metrics.iter().cloned()),
+                }
                 bar.inc(1);
-                (r.index, values.join(","), error)
+                (r.index, values.join(","), error, metrics)
             })
             .collect()
     });
     pool.broadcast(|_| run::clear_pool());
     bar.finish_and_clear();
 
-    let mut text = summary_header(&params) + "\n";
+    let mut text = summary_header(&params, &metric_columns) + "\n";
     let mut failed = Vec::new();
-    for (index, line, error) in &rows {
-        text.push_str(line);
+    let mut metrics = Vec::new();
+    for (index, line, error, m) in rows {
+        text.push_str(&line);
         text.push('\n');
         if let Some(e) = error {
-            failed.push((*index, e.clone()));
+            failed.push((index, e));
         }
+        metrics.push((index, m));
     }
     std::fs::write(out.join("summary.csv"), &text).context("cannot write summary.csv")?;
     let info = json!({
@@ -274,6 +288,7 @@ pub fn sweep(
     Ok(SweepReport {
         runs: selected.len(),
         failed,
+        metrics,
     })
 }
 

@@ -1,18 +1,21 @@
-//! `cosim`: a fixed-step Jacobi co-simulation master for FMI 2.0 Co-Simulation FMUs.
+//! A fixed-step Jacobi co-simulation master for FMI 2.0 Co-Simulation FMUs, generic: it
+//! knows FMI variables, not what they mean. The layer above (a study, a product's command
+//! line) plugs in through [`hook::Hook`] (extra probes, typed per-run metrics), the native
+//! models it links ([`native::register`]) and the subcommands it adds to [`cli`].
 //!
 //! Data flow: [`scenario`] (TOML) + [`fmu`] (import, [`description`]) -> [`plan`]
 //! (validation and resolution) -> [`master`] (the stepping loop over [`slave::Slave`]s, FMI
-//! or [`native`]) -> [`recorder`] (results.csv) and [`metrics`]; [`run`] ties one run
-//! together, [`batch`] runs sweeps, shards and merges. See README.md for the file formats.
+//! or [`native`]) -> [`recorder`] (results.csv) and the [`hook`]'s metrics; [`run`] ties one
+//! run together, [`batch`] runs sweeps, shards and merges. See README.md for the file formats.
 
 pub mod batch;
+pub mod cli;
 pub mod description;
-pub mod figure;
 pub mod fmu;
 pub mod fmu_log;
+pub mod hook;
 pub mod info;
 pub mod master;
-pub mod metrics;
 pub mod names;
 pub mod native;
 pub mod plan;
@@ -21,10 +24,3 @@ pub mod run;
 pub mod scenario;
 pub mod slave;
 pub mod sources;
-pub mod study;
-
-/// Registers the native models linked into `cosim`: the product FMUs' models.
-pub fn register_native_models() {
-    native::register::<hybrid_controller::HybridController>();
-    native::register::<panda_environment::PandaEnvironment>();
-}

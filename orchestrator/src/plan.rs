@@ -335,7 +335,12 @@ fn expand_start(
 
 /// Builds the plan of `scenario` with `overrides` (`"instance.variable" = value`, from a
 /// sweep) applied over the instances' start values.
-pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)]) -> Result<Plan> {
+pub fn build(
+    scenario: &Scenario,
+    fmus: &[Arc<Fmu>],
+    overrides: &[(String, Toml)],
+    probe_list: &[(usize, String)],
+) -> Result<Plan> {
     let mut p = Problems::default();
     let mut warnings = Vec::new();
     let file = scenario.path.display().to_string();
@@ -957,20 +962,29 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
 
     // --- probes for the metrics
     let mut probes = Vec::new();
-    for (i, name) in crate::metrics::probes(&instances) {
-        let fmu = instances[i].fmu.clone();
-        let v = fmu.description.variable(&name).expect("probes exist");
-        if let Some(kind) = Kind::of(v.ty) {
-            let index = instances[i].reads.slot(kind, v.vr, &v.name);
-            probes.push((
-                format!("{}.{}", instances[i].name, name),
-                Slot {
-                    instance: i,
-                    kind,
-                    index,
-                },
-            ));
-        }
+    for (i, name) in probe_list {
+        let Some(inst) = instances.get(*i) else {
+            p.push(format!("probe {i} `{name}`: no instance {i}"));
+            continue;
+        };
+        let fmu = inst.fmu.clone();
+        let Some(v) = fmu.description.variable(name) else {
+            p.push(format!("probe `{}.{name}`: no such variable", inst.name));
+            continue;
+        };
+        let Some(kind) = Kind::of(v.ty) else {
+            p.push(format!("probe `{}.{name}`: a String cannot be probed", inst.name));
+            continue;
+        };
+        let index = instances[*i].reads.slot(kind, v.vr, &v.name);
+        probes.push((
+            format!("{}.{}", instances[*i].name, name),
+            Slot {
+                instance: *i,
+                kind,
+                index,
+            },
+        ));
     }
 
     if !p.0.is_empty() {

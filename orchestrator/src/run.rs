@@ -1,16 +1,18 @@
 //! One run: instantiate the slaves, write run.json, co-simulate into results.csv, write
-//! metrics.json. A run that stops on an FMU failure keeps the rows written so far.
+//! metrics.json ([`RunMetrics`]: the master's timings and counts, and the hook's metrics). A
+//! run that stops on an FMU failure keeps the rows written so far.
 
 use std::cell::RefCell;
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value as Json, json};
 
+use crate::hook::{Hook, Probes};
 use crate::master;
-use crate::metrics::{self, Timing};
 use crate::plan::Plan;
 use crate::recorder::Recorder;
 use crate::slave::{FmiSlave, Slave};
@@ -59,8 +61,50 @@ pub fn run_json(plan: &Plan) -> Json {
     })
 }
 
-fn write_json(path: &Path, value: &Json) -> Result<()> {
-    let text = serde_json::to_string_pretty(value).expect("JSON values serialize");
+/// metrics.json of a run. Timings (s): `wall_time` (instantiation to metrics, everything),
+/// `loop_time` (the stepping loop: exchange, sources, recording into memory, the FMUs'
+/// steps), `write_time` (formatting and writing results.csv, after the loop);
+/// `real_time_factor` = (stop - start) / loop_time (the co-simulation's),
+/// `wall_real_time_factor` = (stop - start) / wall_time (the whole run's), `steps_per_second`
+/// = steps / loop_time; each `null` when not finite.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct RunMetrics<M> {
+    /// The run reached `stop`.
+    pub completed: bool,
+    pub steps: u64,
+    /// Rows written to the results.
+    pub rows: u64,
+    pub wall_time: f64,
+    pub loop_time: f64,
+    pub write_time: f64,
+    pub real_time_factor: Option<f64>,
+    pub wall_real_time_factor: Option<f64>,
+    pub steps_per_second: Option<f64>,
+    /// With profiling (`cosim bench`): the seconds in each instance's steps, and the rest of
+    /// the loop (exchange, sources, recording).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<Profile>,
+    /// Why the run stopped early.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// The hook's metrics.
+    #[serde(flatten)]
+    pub metrics: M,
+}
+
+/// Where a profiled run's loop time went.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct Profile {
+    pub do_step: BTreeMap<String, f64>,
+    pub master: f64,
+}
+
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+fn write_json(path: &Path, value: &impl Serialize) -> Result<()> {
+    let text = serde_json::to_string_pretty(value).expect("metrics and plans serialize");
     std::fs::write(path, text + "\n").with_context(|| format!("cannot write {}", path.display()))
 }
 
@@ -117,26 +161,33 @@ fn keep(plan: &Plan, mode: Mode, slaves: Vec<Box<dyn Slave>>) {
 }
 
 /// The outcome of [`execute`]: metrics.json, and the error if the run stopped early.
-pub struct RunReport {
-    pub metrics: Json,
+pub struct RunReport<M> {
+    pub metrics: RunMetrics<M>,
     pub error: Option<anyhow::Error>,
 }
 
-/// Runs `plan` into `out` (created if needed).
-pub fn execute(plan: &Plan, mode: Mode, out: &Path, reuse: bool) -> Result<RunReport> {
-    execute_with(plan, mode, out, reuse, false)
+/// Runs `plan` into `out` (created if needed); `hook` computes its metrics from the plan's
+/// probes (the plan must have been built with `hook`'s probes).
+pub fn execute<H: Hook>(
+    plan: &Plan,
+    mode: Mode,
+    out: &Path,
+    reuse: bool,
+    hook: &H,
+) -> Result<RunReport<H::Metrics>> {
+    execute_with(plan, mode, out, reuse, false, hook)
 }
 
-/// [`execute`], optionally measuring the time of every instance's steps (metrics.json gets
-/// `"profile": {"do_step": {instance: s}, "master": s}`, the master being the rest of the
-/// loop: exchange, sources, recording).
-pub fn execute_with(
+/// [`execute`], optionally measuring the time of every instance's steps
+/// ([`RunMetrics::profile`]).
+pub fn execute_with<H: Hook>(
     plan: &Plan,
     mode: Mode,
     out: &Path,
     reuse: bool,
     profile: bool,
-) -> Result<RunReport> {
+    hook: &H,
+) -> Result<RunReport<H::Metrics>> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     write_json(&out.join("run.json"), &run_json(plan))?;
     crate::fmu_log::install();
@@ -160,26 +211,30 @@ pub fn execute_with(
     } else {
         drop(slaves);
     }
-    let timing = Timing {
-        wall_time: wall.elapsed().as_secs_f64(),
+    let wall_time = wall.elapsed().as_secs_f64();
+    let sim = plan.stop - plan.start;
+    let m = RunMetrics {
+        completed: error.is_none(),
+        steps: plan.steps,
+        rows: outcome.rows,
+        wall_time,
         loop_time: outcome.loop_seconds,
         write_time,
+        real_time_factor: finite(sim / outcome.loop_seconds),
+        wall_real_time_factor: finite(sim / wall_time),
+        steps_per_second: finite(plan.steps as f64 / outcome.loop_seconds),
+        profile: profile.then(|| Profile {
+            do_step: plan
+                .instances
+                .iter()
+                .zip(&outcome.step_seconds)
+                .map(|(i, s)| (i.name.clone(), *s))
+                .collect(),
+            master: outcome.loop_seconds - outcome.step_seconds.iter().sum::<f64>(),
+        }),
+        error: error.as_ref().map(|e| format!("{e:#}")),
+        metrics: hook.metrics(plan, &Probes::new(plan, &outcome.probes)),
     };
-    let mut m = metrics::compute(plan, &outcome.probes, timing, error.is_none());
-    m["rows"] = json!(outcome.rows);
-    if profile {
-        let steps: Map<String, Json> = plan
-            .instances
-            .iter()
-            .zip(&outcome.step_seconds)
-            .map(|(i, s)| (i.name.clone(), json!(s)))
-            .collect();
-        let master = outcome.loop_seconds - outcome.step_seconds.iter().sum::<f64>();
-        m["profile"] = json!({"do_step": steps, "master": master});
-    }
-    if let Some(e) = &error {
-        m["error"] = json!(format!("{e:#}"));
-    }
     write_json(&out.join("metrics.json"), &m)?;
     Ok(RunReport { metrics: m, error })
 }
@@ -214,7 +269,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// `profiled_loop_time`), then plain (the timings and ratios), so that the timed run follows a
 /// run of the same mode (the first run after the other mode's was up to 20% slower here:
 /// colder caches and branch predictors).
-pub fn bench(plan: &Plan, out: &Path, repeat: usize) -> Result<Json> {
+pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Result<Json> {
     let native_ok = plan.instances.iter().all(|i| {
         crate::native::registered().contains(&i.fmu.description.model_identifier.as_str())
     });
@@ -223,12 +278,12 @@ pub fn bench(plan: &Plan, out: &Path, repeat: usize) -> Result<Json> {
     } else {
         vec![Mode::Fmi]
     };
-    let mut samples: HashMap<(Mode, bool), Vec<Json>> = HashMap::new();
+    let mut samples: HashMap<(Mode, bool), Vec<RunMetrics<_>>> = HashMap::new();
     for _ in 0..repeat.max(1) {
         for &mode in &modes {
             for profile in [true, false] {
                 let dir = out.join(format!("{mode:?}").to_lowercase());
-                let r = execute_with(plan, mode, &dir, false, profile)?;
+                let r = execute_with(plan, mode, &dir, false, profile, hook)?;
                 if let Some(e) = r.error {
                     return Err(e.context(format!("benchmark run ({mode:?})")));
                 }
@@ -238,27 +293,30 @@ pub fn bench(plan: &Plan, out: &Path, repeat: usize) -> Result<Json> {
     }
     let summarize = |mode: Mode| {
         let (runs, profiled) = (&samples[&(mode, false)], &samples[&(mode, true)]);
-        let pick = |f: &dyn Fn(&Json) -> f64| median(runs.iter().map(f).collect());
-        let pick_profiled = |f: &dyn Fn(&Json) -> f64| median(profiled.iter().map(f).collect());
+        type Metrics<H> = RunMetrics<<H as Hook>::Metrics>;
+        let pick = |f: &dyn Fn(&Metrics<H>) -> f64| median(runs.iter().map(f).collect());
+        let pick_profiled =
+            |f: &dyn Fn(&Metrics<H>) -> f64| median(profiled.iter().map(f).collect());
+        let profile = |m: &Metrics<H>| m.profile.clone().unwrap_or_default();
         let do_step = plan
             .instances
             .iter()
             .map(|i| {
                 (
                     i.name.clone(),
-                    pick_profiled(&|m| m["profile"]["do_step"][&i.name].as_f64().unwrap_or(0.0)),
+                    pick_profiled(&|m| profile(m).do_step.get(&i.name).copied().unwrap_or(0.0)),
                 )
             })
             .collect();
         BenchMode {
-            wall_time: pick(&|m| m["wall_time"].as_f64().unwrap_or(0.0)),
-            loop_time: pick(&|m| m["loop_time"].as_f64().unwrap_or(0.0)),
-            write_time: pick(&|m| m["write_time"].as_f64().unwrap_or(0.0)),
-            real_time_factor: pick(&|m| m["real_time_factor"].as_f64().unwrap_or(0.0)),
-            wall_real_time_factor: pick(&|m| m["wall_real_time_factor"].as_f64().unwrap_or(0.0)),
-            profiled_loop_time: pick_profiled(&|m| m["loop_time"].as_f64().unwrap_or(0.0)),
+            wall_time: pick(&|m| m.wall_time),
+            loop_time: pick(&|m| m.loop_time),
+            write_time: pick(&|m| m.write_time),
+            real_time_factor: pick(&|m| m.real_time_factor.unwrap_or(0.0)),
+            wall_real_time_factor: pick(&|m| m.wall_real_time_factor.unwrap_or(0.0)),
+            profiled_loop_time: pick_profiled(&|m| m.loop_time),
             do_step,
-            master: pick_profiled(&|m| m["profile"]["master"].as_f64().unwrap_or(0.0)),
+            master: pick_profiled(&|m| profile(m).master),
         }
     };
     let fmi = summarize(Mode::Fmi);

@@ -9,6 +9,7 @@ mod common;
 mod first_order;
 
 use common::*;
+use orchestrator::hook::NoHook;
 use orchestrator::run::{self, Mode};
 use orchestrator::{native, plan, scenario::Scenario};
 
@@ -46,11 +47,11 @@ fn native_results_equal_fmi_results_bit_for_bit() {
     let path = write_scenario(dir.path(), "chain.toml", CHAIN);
     let s = Scenario::load(&path).unwrap();
     let fmus = plan::load_fmus(&s).unwrap();
-    let p = plan::build(&s, &fmus, &[]).unwrap();
+    let p = plan::build(&s, &fmus, &[], &[]).unwrap();
     let (fmi, nat) = (dir.path().join("fmi"), dir.path().join("native"));
-    let r = run::execute(&p, Mode::Fmi, &fmi, false).unwrap();
+    let r = run::execute(&p, Mode::Fmi, &fmi, false, &NoHook).unwrap();
     assert!(r.error.is_none(), "{:?}", r.error);
-    let r = run::execute(&p, Mode::Native, &nat, false).unwrap();
+    let r = run::execute(&p, Mode::Native, &nat, false, &NoHook).unwrap();
     assert!(r.error.is_none(), "{:?}", r.error);
     let a = std::fs::read(fmi.join("results.csv")).unwrap();
     let b = std::fs::read(nat.join("results.csv")).unwrap();
@@ -66,7 +67,7 @@ fn native_results_equal_fmi_results_bit_for_bit() {
     for mode in [Mode::Fmi, Mode::Native] {
         for k in 0..2 {
             let out = dir.path().join(format!("reuse-{mode:?}-{k}"));
-            run::execute(&p, mode, &out, true).unwrap();
+            run::execute(&p, mode, &out, true, &NoHook).unwrap();
             assert!(
                 std::fs::read(out.join("results.csv")).unwrap() == a,
                 "{mode:?} run {k}"
@@ -76,7 +77,7 @@ fn native_results_equal_fmi_results_bit_for_bit() {
     run::clear_pool();
 
     // The benchmark: both modes, identical results, a cost split per instance.
-    let b = run::bench(&p, &dir.path().join("bench"), 2).unwrap();
+    let b = run::bench(&p, &dir.path().join("bench"), 2, &NoHook).unwrap();
     assert_eq!(b["identical_results"], true);
     assert!(b["fmi_over_native"].as_f64().unwrap() > 0.0);
     assert_eq!(b["fmi"]["do_step"].as_array().unwrap().len(), 3);

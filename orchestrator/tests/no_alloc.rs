@@ -8,6 +8,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use common::*;
+use orchestrator::hook::NoHook;
 use orchestrator::{plan, run, scenario::Scenario};
 
 struct Counting;
@@ -53,12 +54,12 @@ fn allocations(dir: &std::path::Path, stop: &str) -> usize {
     let path = write_scenario(dir, &format!("s{stop}.toml"), &text);
     let s = Scenario::load(&path).unwrap();
     let fmus = plan::load_fmus(&s).unwrap();
-    let p = plan::build(&s, &fmus, &[]).unwrap();
+    let p = plan::build(&s, &fmus, &[], &[]).unwrap();
     let out = dir.join(format!("out{stop}"));
     // Warm up (the logger, thread-locals), then count one run.
-    run::execute(&p, run::Mode::Fmi, &out, false).unwrap();
+    run::execute(&p, run::Mode::Fmi, &out, false, &NoHook).unwrap();
     let before = ALLOCATIONS.load(Ordering::Relaxed);
-    let r = run::execute(&p, run::Mode::Fmi, &out, false).unwrap();
+    let r = run::execute(&p, run::Mode::Fmi, &out, false, &NoHook).unwrap();
     let n = ALLOCATIONS.load(Ordering::Relaxed) - before;
     assert!(r.error.is_none());
     n

@@ -22,7 +22,7 @@ fn check_with(dir: &Path, fmu_a: &Path, top: &str, body: &str) -> Result<Vec<Str
     std::fs::write(&path, &text).unwrap();
     let s = Scenario::load(&path).map_err(|e| format!("{e:#}"))?;
     let fmus = plan::load_fmus(&s).map_err(|e| format!("{e:#}"))?;
-    plan::build(&s, &fmus, &[])
+    plan::build(&s, &fmus, &[], &[])
         .map(|p| p.warnings)
         .map_err(|e| format!("{e:#}"))
 }
@@ -249,7 +249,7 @@ fn time_grid_and_step_size() {
     );
     e.unwrap();
     let s = Scenario::load(&dir.path().join("s.toml")).unwrap();
-    let err = format!("{:#}", plan::build(&s, &[], &[]).unwrap_err());
+    let err = format!("{:#}", plan::build(&s, &[], &[], &[]).unwrap_err());
     assert!(
         err.contains("not a whole number of steps") && err.contains("no [[instances]]"),
         "{err}"
@@ -347,7 +347,7 @@ fn an_fmu_instantiable_once_per_process_cannot_have_two_instances() {
     std::fs::write(&path, text).unwrap();
     let s = Scenario::load(&path).unwrap();
     let fmus = plan::load_fmus(&s).unwrap();
-    let e = format!("{:#}", plan::build(&s, &fmus, &[]).unwrap_err());
+    let e = format!("{:#}", plan::build(&s, &fmus, &[], &[]).unwrap_err());
     assert!(
         e.contains("instances[2] (`b`)") && e.contains("only once per process"),
         "{e}"

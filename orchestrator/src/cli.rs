@@ -1,29 +1,33 @@
-//! The `cosim` command line.
+//! The master's command line: `run`, `sweep`, `merge`, `info`, `check`, `bench`, as clap
+//! definitions that a binary embeds (`#[command(flatten)]`) next to its own subcommands, and
+//! their execution with the binary's [`Hook`].
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
-use clap::{Parser, Subcommand};
+use clap::{Args, Subcommand};
 
-use orchestrator::batch::{self, Shard, SweepOptions};
-use orchestrator::run::{self, Mode};
-use orchestrator::{fmu, info, plan, scenario::Scenario};
+use crate::batch::{self, Shard, SweepOptions};
+use crate::fmu::{self, Fmu};
+use crate::hook::Hook;
+use crate::run::{self, Mode};
+use crate::scenario::Scenario;
+use crate::{info, plan};
 
-/// Co-simulate FMI 2.0 Co-Simulation FMUs: fixed step, Jacobi.
-#[derive(Parser)]
-#[command(name = "cosim", version, about, long_about = None)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
+/// Options of every subcommand.
+#[derive(Args, Clone, Debug, Default)]
+pub struct Global {
     /// Load every instance's FMU from this folder, by the file name of its `fmu` path,
     /// instead of from that path relative to the scenario (e.g. FMUs built elsewhere).
     #[arg(long, global = true, value_name = "DIR")]
-    fmu_dir: Option<PathBuf>,
+    pub fmu_dir: Option<PathBuf>,
 }
 
-#[derive(Subcommand)]
-enum Command {
+/// The master's subcommands.
+#[derive(Subcommand, Clone, Debug)]
+pub enum Command {
     /// Run a scenario: writes results.csv (or the scenario's `output`), run.json and
     /// metrics.json into --out.
     Run {
@@ -55,21 +59,6 @@ enum Command {
         /// Instantiate afresh for every run instead of re-using instances with fmi2Reset.
         #[arg(long)]
         no_reuse: bool,
-    },
-    /// Run a study file's experiments (batch, all cores) and write the analysis: figures
-    /// (SVG), report.md and summary.json (`cargo xtask demo` runs scenarios/study.toml).
-    Study {
-        /// The study file (TOML).
-        study: PathBuf,
-        /// Output directory (one folder per experiment, the figures, report.md, summary.json).
-        #[arg(long, short)]
-        out: PathBuf,
-        /// Worker threads (default: the number of cores).
-        #[arg(long, short)]
-        jobs: Option<usize>,
-        /// Apply each experiment's `quick` changes (short horizons, coarse grids).
-        #[arg(long)]
-        quick: bool,
     },
     /// Join the summary.csv of shard directories into one, equal to an unsharded sweep's.
     Merge {
@@ -106,7 +95,8 @@ enum Command {
     },
 }
 
-fn cores() -> usize {
+/// The number of cores (the default of `--jobs`).
+pub fn cores() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
@@ -114,31 +104,32 @@ fn mode(native: bool) -> Mode {
     if native { Mode::Native } else { Mode::Fmi }
 }
 
-fn load(
-    path: &std::path::Path,
-    fmu_dir: &Option<PathBuf>,
-) -> Result<(Scenario, Vec<std::sync::Arc<fmu::Fmu>>)> {
+/// Loads a scenario (with `--fmu-dir`) and its FMUs.
+pub fn load(path: &Path, global: &Global) -> Result<(Scenario, Vec<Arc<Fmu>>)> {
     let mut s = Scenario::load(path)?;
-    s.fmu_dir.clone_from(fmu_dir);
+    s.fmu_dir.clone_from(&global.fmu_dir);
     let fmus = plan::load_fmus(&s)?;
     Ok((s, fmus))
 }
 
-fn main_inner() -> Result<()> {
-    let cli = Cli::parse();
-    orchestrator::register_native_models();
-    match cli.command {
+fn warn(p: &plan::Plan) {
+    for w in &p.warnings {
+        eprintln!("cosim: warning: {w}");
+    }
+}
+
+/// Runs one of the master's subcommands with `hook`'s probes and metrics.
+pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<()> {
+    match command {
         Command::Run {
             scenario,
             out,
             native,
         } => {
-            let (s, fmus) = load(&scenario, &cli.fmu_dir)?;
-            let p = plan::build(&s, &fmus, &[])?;
-            for w in &p.warnings {
-                eprintln!("cosim: warning: {w}");
-            }
-            let report = run::execute(&p, mode(native), &out, false)?;
+            let (s, fmus) = load(&scenario, global)?;
+            let p = plan::build(&s, &fmus, &[], &hook.probes(&s, &fmus))?;
+            warn(&p);
+            let report = run::execute(&p, mode(native), &out, false, hook)?;
             if let Some(e) = report.error {
                 return Err(e.context(format!(
                     "the run stopped; the rows up to the failure are in {}",
@@ -149,8 +140,8 @@ fn main_inner() -> Result<()> {
             eprintln!(
                 "cosim: {} steps in {:.3} s ({:.0}x real time) -> {}",
                 p.steps,
-                m["wall_time"].as_f64().unwrap_or(0.0),
-                m["real_time_factor"].as_f64().unwrap_or(0.0),
+                m.wall_time,
+                m.real_time_factor.unwrap_or(0.0),
                 out.display()
             );
             Ok(())
@@ -163,16 +154,15 @@ fn main_inner() -> Result<()> {
             native,
             no_reuse,
         } => {
-            let (s, fmus) = load(&scenario, &cli.fmu_dir)?;
-            let jobs = jobs.unwrap_or_else(cores);
+            let (s, fmus) = load(&scenario, global)?;
             let opts = SweepOptions {
-                jobs,
+                jobs: jobs.unwrap_or_else(cores),
                 shard,
                 mode: mode(native),
                 reuse: !no_reuse,
                 progress: true,
             };
-            let rep = batch::sweep(&s, &fmus, &out, &opts)?;
+            let rep = batch::sweep(&s, &fmus, &out, &opts, hook)?;
             if !rep.failed.is_empty() {
                 for (i, e) in &rep.failed {
                     eprintln!("cosim: run {i} failed: {e}");
@@ -189,22 +179,6 @@ fn main_inner() -> Result<()> {
                 rep.runs,
                 out.join("summary.csv").display()
             );
-            Ok(())
-        }
-        Command::Study {
-            study,
-            out,
-            jobs,
-            quick,
-        } => {
-            let opts = orchestrator::study::StudyOptions {
-                fmu_dir: cli.fmu_dir.clone(),
-                jobs: jobs.unwrap_or_else(cores),
-                quick,
-                progress: true,
-            };
-            orchestrator::study::run(&study, &out, &opts)?;
-            eprintln!("cosim: study -> {}", out.join("report.md").display());
             Ok(())
         }
         Command::Merge { dirs, out } => {
@@ -225,24 +199,23 @@ fn main_inner() -> Result<()> {
             out,
             repeat,
         } => {
-            let (s, fmus) = load(&scenario, &cli.fmu_dir)?;
-            let p = plan::build(&s, &fmus, &[])?;
-            let r = run::bench(&p, &out, repeat)?;
+            let (s, fmus) = load(&scenario, global)?;
+            let p = plan::build(&s, &fmus, &[], &hook.probes(&s, &fmus))?;
+            let r = run::bench(&p, &out, repeat, hook)?;
             println!("{}", serde_json::to_string_pretty(&r).expect("json"));
             Ok(())
         }
         Command::Check { scenario } => {
-            let (s, fmus) = load(&scenario, &cli.fmu_dir)?;
-            let p = plan::build(&s, &fmus, &[])?;
-            for w in &p.warnings {
-                eprintln!("cosim: warning: {w}");
-            }
+            let (s, fmus) = load(&scenario, global)?;
+            let probes = hook.probes(&s, &fmus);
+            let p = plan::build(&s, &fmus, &[], &probes)?;
+            warn(&p);
             let mut runs = 1;
             if s.sweep.is_some() {
                 let params = batch::parameters(&s)?;
                 let all = batch::runs(&params);
                 for r in &all {
-                    plan::build(&s, &fmus, &r.values)
+                    plan::build(&s, &fmus, &r.values, &probes)
                         .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
                 }
                 runs = all.len();
@@ -262,8 +235,9 @@ fn main_inner() -> Result<()> {
     }
 }
 
-fn main() -> ExitCode {
-    match main_inner() {
+/// The exit code of a command's result, printing the error chain (`cosim: error: ...`).
+pub fn exit(result: Result<()>) -> ExitCode {
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("cosim: error: {e:#}");

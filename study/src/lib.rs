@@ -1,14 +1,19 @@
-//! The paper's study (`cosim study scenarios/study.toml --out results/paper`): runs every
-//! experiment of a study file through the batch runner (all cores), then analyses them:
-//! the per-run rows and the tuning of the exponent a ([`analysis`], with the equations in
-//! [`tuning`]), the figures ([`figures`]) and `report.md` + `summary.json` ([`report`]).
+//! The paper's study (`cosim study scenarios/study.toml --out results/paper`), a layer above
+//! the generic master (`orchestrator`): runs every experiment of a study file through the
+//! master's batch runner (all cores) with the study's [`metrics::SwitchMetrics`] hook, then
+//! analyses them: the per-run rows and the tuning of the exponent a ([`analysis`], with the
+//! equations in [`tuning`]), the figures ([`figures`], drawn by [`figure`]) and `report.md`
+//! + `summary.json` ([`report`]).
 //!
 //! A study file lists experiments, each a scenario of the same folder (runnable alone with
-//! `cosim run` or `cosim sweep`), with the changes `--quick` applies (shorter horizons,
-//! coarser grids), and the names of the tuning study's swept parameters.
+//! `cosim run` or `cosim sweep`) with the part of the report it feeds ([`Role`]) and the
+//! changes `--quick` applies (shorter horizons, coarser grids), and the names of the tuning
+//! study's swept parameters.
 
 pub mod analysis;
+pub mod figure;
 pub mod figures;
+pub mod metrics;
 pub mod report;
 pub mod trace;
 pub mod tuning;
@@ -18,15 +23,17 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
+use orchestrator::batch::{self, SweepOptions};
+use orchestrator::description::Start;
+use orchestrator::fmu::Fmu;
+use orchestrator::hook::Hook;
+use orchestrator::plan;
+use orchestrator::run::{self, Mode, RunMetrics};
+use orchestrator::scenario::{Scenario, Variant, flatten};
 use serde::Deserialize;
-use serde_json::Value as Json;
 use toml::Value as Toml;
 
-use crate::batch::{self, SweepOptions};
-use crate::fmu::Fmu;
-use crate::plan;
-use crate::run::{self, Mode};
-use crate::scenario::{Scenario, Variant};
+use metrics::{CONTROLLER, Metrics, SwitchMetrics};
 
 /// A study file.
 #[derive(Clone, Debug, Deserialize)]
@@ -39,6 +46,24 @@ pub struct StudySpec {
     pub tuning: TuningSpec,
 }
 
+/// The part of the report an experiment feeds (its figures, tables and claims).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Role {
+    /// The paper's task (section 4.1): `task.svg`, Figs. 14-15, the range of n_z (eq. 22).
+    Task,
+    /// The initialization methods (Fig. 13): `force_at_switch.svg`, force continuity (aim i).
+    InitMethods,
+    /// Ott's n law against the proposed one (Fig. 16).
+    NLaw,
+    /// Stiffness input against the estimate.
+    Stiffness,
+    /// The switching period (Fig. 6): the delta table.
+    DeltaSweep,
+    /// The tuning study's runs (named by [`TuningSpec`]); only in its tables and figures.
+    Tuning,
+}
+
 /// One experiment: a scenario (with or without a sweep).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -49,6 +74,8 @@ pub struct ExperimentSpec {
     pub scenario: String,
     /// One line for the report.
     pub title: String,
+    /// What the experiment feeds in the report.
+    pub role: Role,
     /// What `--quick` changes (a variant without `extends`).
     #[serde(default)]
     pub quick: Variant,
@@ -96,7 +123,8 @@ pub struct RunOutcome {
     pub values: Vec<(String, Toml)>,
     /// Effective controller modes by parameter name (item names), for the tables.
     pub modes: Vec<(String, String)>,
-    pub metrics: Json,
+    /// metrics.json (the default, `completed` false, for a run that could not start).
+    pub metrics: RunMetrics<Metrics>,
     pub ok: bool,
 }
 
@@ -145,15 +173,20 @@ pub fn load(path: &Path) -> Result<StudySpec> {
         }
     }
     for key in [&spec.tuning.hybrid, &spec.tuning.pure] {
-        if !spec.experiments.iter().any(|e| &e.name == key) {
-            bail!("{}: tuning names no experiment `{key}`", path.display());
+        match spec.experiments.iter().find(|e| &e.name == key) {
+            None => bail!("{}: tuning names no experiment `{key}`", path.display()),
+            Some(e) if e.role != Role::Tuning => bail!(
+                "{}: experiment `{key}` is named by [tuning] but its role is not \"tuning\"",
+                path.display()
+            ),
+            Some(_) => {}
         }
     }
     Ok(spec)
 }
 
 /// Runs the study file at `path` into `out` and writes the analysis.
-pub fn run(path: &Path, out: &Path, opts: &StudyOptions) -> Result<Json> {
+pub fn run(path: &Path, out: &Path, opts: &StudyOptions) -> Result<report::StudySummary> {
     let spec = load(path)?;
     let base = path.parent().unwrap_or(Path::new(""));
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
@@ -168,7 +201,8 @@ pub fn run(path: &Path, out: &Path, opts: &StudyOptions) -> Result<Json> {
                 .with_context(|| format!("experiment `{}`: quick", e.name))?;
         }
         let fmus = plan::load_fmus(&s).with_context(|| format!("experiment `{}`", e.name))?;
-        plan::build(&s, &fmus, &[]).with_context(|| format!("experiment `{}`", e.name))?;
+        plan::build(&s, &fmus, &[], &SwitchMetrics.probes(&s, &fmus))
+            .with_context(|| format!("experiment `{}`", e.name))?;
         prepared.push((e.clone(), s, fmus));
     }
     let mut experiments = Vec::new();
@@ -207,15 +241,17 @@ fn execute(
     dir: &Path,
     opts: &StudyOptions,
 ) -> Result<Vec<RunOutcome>> {
-    let controller = s.instances.iter().position(|i| i.name == "controller");
-    let outcome = |name: String, dir: PathBuf, values: Vec<(String, Toml)>| -> RunOutcome {
-        let metrics = std::fs::read_to_string(dir.join("metrics.json"))
-            .ok()
-            .and_then(|t| serde_json::from_str::<Json>(&t).ok())
-            .unwrap_or(Json::Null);
-        let ok = metrics["completed"].as_bool() == Some(true);
+    let controller = fmus
+        .iter()
+        .position(|f| f.description.model_identifier == CONTROLLER);
+    let outcome = |name: String,
+                   dir: PathBuf,
+                   values: Vec<(String, Toml)>,
+                   metrics: Option<RunMetrics<Metrics>>|
+     -> RunOutcome {
+        let metrics = metrics.unwrap_or_default();
         let modes = controller
-            .map(|c| modes(s, &fmus[c], &values))
+            .map(|c| modes(s, c, &fmus[c], &values))
             .unwrap_or_default();
         RunOutcome {
             experiment: e.name.clone(),
@@ -223,17 +259,23 @@ fn execute(
             dir,
             values,
             modes,
+            ok: metrics.completed,
             metrics,
-            ok,
         }
     };
+    let hook = SwitchMetrics;
     if s.sweep.is_none() {
-        let p = plan::build(s, fmus, &[])?;
-        let report = run::execute(&p, Mode::Fmi, dir, false)?;
+        let p = plan::build(s, fmus, &[], &hook.probes(s, fmus))?;
+        let report = run::execute(&p, Mode::Fmi, dir, false, &hook)?;
         if let Some(err) = report.error {
             eprintln!("study: {}: the run stopped: {err:#}", e.name);
         }
-        return Ok(vec![outcome(e.name.clone(), dir.to_path_buf(), Vec::new())]);
+        return Ok(vec![outcome(
+            e.name.clone(),
+            dir.to_path_buf(),
+            Vec::new(),
+            Some(report.metrics),
+        )]);
     }
     let sweep = SweepOptions {
         jobs: opts.jobs,
@@ -242,35 +284,44 @@ fn execute(
         reuse: true,
         progress: opts.progress,
     };
-    let report = batch::sweep(s, fmus, dir, &sweep)?;
+    let report = batch::sweep(s, fmus, dir, &sweep, &hook)?;
     for (i, err) in &report.failed {
         eprintln!("study: {}: run {i} failed: {err}", e.name);
+    }
+    let mut metrics: Vec<Option<RunMetrics<Metrics>>> = Vec::new();
+    for (index, m) in report.metrics {
+        if metrics.len() <= index {
+            metrics.resize(index + 1, None);
+        }
+        metrics[index] = m;
     }
     let specs = batch::runs(&batch::parameters(s)?);
     Ok(specs
         .into_iter()
         .map(|r| {
             let d = dir.join("runs").join(format!("{:04}-{}", r.index, r.name));
-            outcome(r.name, d, r.values)
+            let m = metrics.get_mut(r.index).and_then(Option::take);
+            outcome(r.name, d, r.values, m)
         })
         .collect())
 }
 
 /// The controller's effective mode items: the sweep's value, else the scenario's start value,
 /// else the FMU's default.
-fn modes(s: &Scenario, fmu: &Fmu, values: &[(String, Toml)]) -> Vec<(String, String)> {
-    let starts = s
-        .instances
-        .iter()
-        .find(|i| i.name == "controller")
-        .map(|i| crate::scenario::flatten(&i.start))
-        .unwrap_or_default();
+fn modes(
+    s: &Scenario,
+    controller: usize,
+    fmu: &Fmu,
+    values: &[(String, Toml)],
+) -> Vec<(String, String)> {
+    let name = &s.instances[controller].name;
+    let starts = flatten(&s.instances[controller].start);
     MODES
         .iter()
         .map(|&m| {
             let swept = values
                 .iter()
-                .find(|(k, _)| k == &format!("controller.{m}"))
+                .find(|(k, _)| k.strip_prefix(name.as_str()).and_then(|k| k.strip_prefix('.')) == Some(m))
                 .map(|(_, v)| v.clone());
             let set = starts.iter().find(|(k, _)| k == m).map(|(_, v)| v.clone());
             let item = match swept.or(set) {
@@ -282,9 +333,7 @@ fn modes(s: &Scenario, fmu: &Fmu, values: &[(String, Toml)]) -> Vec<(String, Str
                     .and_then(|v| {
                         let ty = fmu.description.enum_type(v)?;
                         match v.start.as_ref()? {
-                            crate::description::Start::Integer(i) => {
-                                ty.item_of(*i).map(str::to_string)
-                            }
+                            Start::Integer(i) => ty.item_of(*i).map(str::to_string),
                             _ => None,
                         }
                     })
@@ -340,7 +389,7 @@ a_paper = 0.68
     fn bad_study_files_are_errors_naming_the_problem() {
         let exp = |name: &str, extra: &str| {
             format!(
-                "[[experiment]]\nname = \"{name}\"\nscenario = \"s.toml\"\ntitle = \"t\"\n{extra}\n"
+                "[[experiment]]\nname = \"{name}\"\nscenario = \"s.toml\"\ntitle = \"t\"\nrole = \"tuning\"\n{extra}\n"
             )
         };
         let ok = format!("{}{}{TUNING}", exp("h", ""), exp("p", ""));

@@ -2,15 +2,91 @@
 //! `report.md`, a report a control engineer can read: what was run, the tables, the figures
 //! and the comparison with the paper's claims.
 
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use serde_json::{Value as Json, json};
+use serde::{Deserialize, Serialize};
 
-use super::analysis::{Reading, Tuning, run_row, tuning_study};
+use super::analysis::{Reading, RunRow, Tuning, run_row, tuning_study};
 use super::figures::{self, Drawn};
-use super::{Experiment, RunOutcome, StudySpec};
+use super::tuning::PowerLaw;
+use super::{Experiment, Role, RunOutcome, StudySpec};
+
+/// summary.json: the fitted exponents, the tuning study's optima and fits per reading of
+/// eq. 18, what ran, the figures, and one row per run of the non-tuning experiments.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StudySummary {
+    /// The pooled exponent a of the current-inertia and of the nominal-inertia reading.
+    pub a_fit: Option<f64>,
+    pub a_fit_nominal: Option<f64>,
+    pub a_paper: f64,
+    pub quick: bool,
+    /// By reading ("current", "nominal").
+    pub tuning: BTreeMap<String, ReadingSummary>,
+    pub experiments: Vec<ExperimentSummary>,
+    pub figures: Vec<String>,
+    pub runs: Vec<RunRow>,
+}
+
+/// One reading of eq. 18 in summary.json.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ReadingSummary {
+    pub pooled: Option<PowerLaw>,
+    pub groups: Vec<GroupSummary>,
+}
+
+/// One (K, n) group of the tuning study in summary.json.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GroupSummary {
+    #[serde(rename = "K")]
+    pub k: f64,
+    pub n: f64,
+    pub optimum: Vec<Optimum>,
+    pub fit: Option<PowerLaw>,
+    pub optima_at_grid_end: usize,
+}
+
+/// The optimal period at one inertia.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Optimum {
+    pub m: f64,
+    pub delta_opt: f64,
+}
+
+/// One experiment in summary.json.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExperimentSummary {
+    pub name: String,
+    pub scenario: String,
+    pub runs: usize,
+    pub failed: usize,
+    pub wall_s: f64,
+}
+
+impl ReadingSummary {
+    fn of(r: &Reading) -> ReadingSummary {
+        ReadingSummary {
+            pooled: r.pooled,
+            groups: r
+                .groups
+                .iter()
+                .map(|g| GroupSummary {
+                    k: g.k,
+                    n: g.n,
+                    optimum: g
+                        .optimum
+                        .iter()
+                        .map(|&(m, delta_opt)| Optimum { m, delta_opt })
+                        .collect(),
+                    fit: g.fit,
+                    optima_at_grid_end: g.at_edge,
+                })
+                .collect(),
+        }
+    }
+}
 
 fn fmt(x: Option<f64>, digits: usize) -> String {
     match x {
@@ -31,27 +107,27 @@ pub fn write(
     experiments: &[Experiment],
     out: &Path,
     quick: bool,
-) -> Result<Json> {
+) -> Result<StudySummary> {
     let find = |name: &str| experiments.iter().find(|e| e.spec.name == name);
-    let tuning_names = [spec.tuning.hybrid.as_str(), spec.tuning.pure.as_str()];
-    let rows: Vec<Json> = experiments
+    let with_role = |role: Role| experiments.iter().filter(move |e| e.spec.role == role);
+    let rows: Vec<RunRow> = experiments
         .iter()
-        .filter(|e| !tuning_names.contains(&e.spec.name.as_str()))
+        .filter(|e| e.spec.role != Role::Tuning)
         .flat_map(|e| e.runs.iter().map(run_row))
         .collect();
 
-    // Figures of the named experiments (those absent from the study file are skipped).
+    // Figures of the experiments by role (roles absent from the study file are skipped).
     let mut drawn: Vec<Drawn> = Vec::new();
-    let runs_of = |name: &str| -> Vec<&RunOutcome> {
-        find(name)
-            .map(|e| e.runs.iter().filter(|r| r.ok).collect())
-            .unwrap_or_default()
+    let runs_of = |role: Role| -> Vec<&RunOutcome> {
+        with_role(role)
+            .flat_map(|e| e.runs.iter().filter(|r| r.ok))
+            .collect()
     };
-    if let Some(run) = runs_of("paper").first() {
+    if let Some(run) = runs_of(Role::Task).first() {
         drawn.push(figures::task(out, run)?);
         drawn.push(figures::delta_inertia(out, run)?);
     }
-    let matrix = runs_of("matrix");
+    let matrix = runs_of(Role::InitMethods);
     let fixed: Vec<&RunOutcome> = matrix
         .iter()
         .copied()
@@ -61,18 +137,18 @@ pub fn write(
         drawn.push(figures::init_methods(out, &fixed)?);
         drawn.push(figures::force_at_switch(out, &fixed)?);
     }
-    if !runs_of("n_law").is_empty() {
-        drawn.push(figures::n_law(out, &runs_of("n_law"))?);
+    if !runs_of(Role::NLaw).is_empty() {
+        drawn.push(figures::n_law(out, &runs_of(Role::NLaw))?);
     }
-    if !runs_of("stiffness").is_empty() {
-        drawn.push(figures::stiffness(out, &runs_of("stiffness"))?);
+    if !runs_of(Role::Stiffness).is_empty() {
+        drawn.push(figures::stiffness(out, &runs_of(Role::Stiffness))?);
     }
-    if let Some(e) = find("delta") {
-        let key = crate::batch::parameters(&e.scenario)?
+    if let Some(e) = with_role(Role::DeltaSweep).next() {
+        let key = orchestrator::batch::parameters(&e.scenario)?
             .first()
             .map(|p| p.0.clone())
             .unwrap_or_default();
-        drawn.push(figures::delta_sweep(out, &runs_of("delta"), &key)?);
+        drawn.push(figures::delta_sweep(out, &runs_of(Role::DeltaSweep), &key)?);
     }
 
     let t = &spec.tuning;
@@ -84,25 +160,12 @@ pub fn write(
     drawn.extend(std::mem::take(&mut tuning.drawn));
     // The tuning sweeps' 2 x 10^3 results.csv are consumed: keep their summaries and
     // metrics, and the study's tables, not half a gigabyte of traces.
-    for name in tuning_names {
-        if let Some(e) = find(name) {
-            for r in &e.runs {
-                let _ = std::fs::remove_file(r.dir.join("results.csv"));
-            }
+    for e in with_role(Role::Tuning) {
+        for r in &e.runs {
+            let _ = std::fs::remove_file(r.dir.join("results.csv"));
         }
     }
 
-    let reading_json = |r: &Reading| {
-        json!({
-            "pooled": r.pooled,
-            "groups": r.groups.iter().map(|g| json!({
-                "K": g.k, "n": g.n,
-                "optimum": g.optimum.iter().map(|(m, d)| json!({"m": m, "delta_opt": d})).collect::<Vec<_>>(),
-                "fit": g.fit,
-                "optima_at_grid_end": g.at_edge,
-            })).collect::<Vec<_>>(),
-        })
-    };
     let a_of = |name: &str| {
         readings
             .iter()
@@ -110,19 +173,28 @@ pub fn write(
             .and_then(|r| r.pooled)
             .map(|f| f.a)
     };
-    let summary = json!({
-        "a_fit": a_of("current"),
-        "a_fit_nominal": a_of("nominal"),
-        "a_paper": t.a_paper,
-        "quick": quick,
-        "tuning": readings.iter().map(|r| (r.name.to_string(), reading_json(r))).collect::<serde_json::Map<_, _>>(),
-        "experiments": experiments.iter().map(|e| json!({
-            "name": e.spec.name, "scenario": e.spec.scenario, "runs": e.runs.len(),
-            "failed": e.runs.iter().filter(|r| !r.ok).count(), "wall_s": e.wall_s,
-        })).collect::<Vec<_>>(),
-        "figures": drawn.iter().map(|d| d.file.clone()).collect::<Vec<_>>(),
-        "runs": rows,
-    });
+    let summary = StudySummary {
+        a_fit: a_of("current"),
+        a_fit_nominal: a_of("nominal"),
+        a_paper: t.a_paper,
+        quick,
+        tuning: readings
+            .iter()
+            .map(|r| (r.name.to_string(), ReadingSummary::of(r)))
+            .collect(),
+        experiments: experiments
+            .iter()
+            .map(|e| ExperimentSummary {
+                name: e.spec.name.clone(),
+                scenario: e.spec.scenario.clone(),
+                runs: e.runs.len(),
+                failed: e.runs.iter().filter(|r| !r.ok).count(),
+                wall_s: e.wall_s,
+            })
+            .collect(),
+        figures: drawn.iter().map(|d| d.file.clone()).collect(),
+        runs: rows,
+    };
     std::fs::write(
         out.join("summary.json"),
         serde_json::to_string_pretty(&summary).expect("json") + "\n",
@@ -135,25 +207,25 @@ pub fn write(
 }
 
 /// The force-jump table (also printed at the end of the study).
-fn table(summary: &Json) -> String {
+fn table(summary: &StudySummary) -> String {
     let mut s = String::from(
         "| run | switch.init | delta.mode | n.mode | n.stiffness | max force jump z [N] | max force-rate jump z [N/s] | RMS p_z [m] | switches z | n_z range |\n|---|---|---|---|---|---|---|---|---|---|\n",
     );
-    for r in summary["runs"].as_array().into_iter().flatten() {
+    for r in &summary.runs {
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {}–{} |",
-            r["name"].as_str().unwrap_or(""),
-            r["switch.init"].as_str().unwrap_or(""),
-            r["delta.mode"].as_str().unwrap_or(""),
-            r["n.mode"].as_str().unwrap_or(""),
-            r["n.stiffness"].as_str().unwrap_or(""),
-            fmt(r["max_force_jump_z"].as_f64(), 3),
-            fmt(r["max_force_rate_jump_z"].as_f64(), 3),
-            fmt(r["rms_p_z"].as_f64(), 3),
-            fmt(r["switches_z"].as_f64(), 0),
-            fmt(r["n_z_min"].as_f64(), 2),
-            fmt(r["n_z_max"].as_f64(), 2),
+            r.name,
+            r.switch_init,
+            r.delta_mode,
+            r.n_mode,
+            r.n_stiffness,
+            fmt(r.max_force_jump_z, 3),
+            fmt(r.max_force_rate_jump_z, 3),
+            fmt(r.rms_p_z, 3),
+            fmt(r.switches_z.map(|n| n as f64), 0),
+            fmt(r.n_z_min, 2),
+            fmt(r.n_z_max, 2),
         );
     }
     s
@@ -162,7 +234,7 @@ fn table(summary: &Json) -> String {
 fn markdown(
     spec: &StudySpec,
     experiments: &[Experiment],
-    summary: &Json,
+    summary: &StudySummary,
     tuning: &Tuning,
     drawn: &[Drawn],
 ) -> String {
@@ -174,7 +246,7 @@ fn markdown(
         "Formenti, Bucca, Shahid, Piga, Roveda, *Improved impedance/admittance switching controller for the interaction with a variable stiffness environment*, Complex Engineering Systems 2 (2022) 12. {}\n",
         spec.description
     );
-    if summary["quick"].as_bool() == Some(true) {
+    if summary.quick {
         let _ = writeln!(
             s,
             "**Quick run** (`--quick`: short horizons, coarse grids): the numbers below check the pipeline, not the paper.\n"
@@ -210,12 +282,17 @@ fn markdown(
         "The paper's aim (i): with a moving setpoint, the standard initialization (`ott`) makes the control force jump at every switch; the algebraic, differential and iterative methods (and our exact one) keep it continuous. Metrics along z: the largest jump of F_ctrl,z and of its rate across a switch, the RMS of p = x - x_ref (eq. 20), the number of switches and the range of n_z.\n"
     );
     s.push_str(&table(summary));
-    let runs = summary["runs"].as_array().cloned().unwrap_or_default();
-    // The matrix's z force jumps: (smallest, largest) over the runs that match.
+    let runs = &summary.runs;
+    let has_role = |r: &RunRow, role: Role| {
+        experiments
+            .iter()
+            .any(|e| e.spec.role == role && e.spec.name == r.experiment)
+    };
+    // The init matrix's z force jumps: (smallest, largest) over the runs that match.
     let jumps = |ott: bool| {
         runs.iter()
-            .filter(|r| r["experiment"] == "matrix" && (r["switch.init"] == "ott") == ott)
-            .filter_map(|r| r["max_force_jump_z"].as_f64())
+            .filter(|r| has_role(r, Role::InitMethods) && (r.switch_init == "ott") == ott)
+            .filter_map(|r| r.max_force_jump_z)
             .fold(None, |acc: Option<(f64, f64)>, x| {
                 Some(acc.map_or((x, x), |(lo, hi)| (lo.min(x), hi.max(x))))
             })
@@ -232,7 +309,10 @@ fn markdown(
         );
     }
 
-    let delta_runs: Vec<&Json> = runs.iter().filter(|r| r["experiment"] == "delta").collect();
+    let delta_runs: Vec<&RunRow> = runs
+        .iter()
+        .filter(|r| has_role(r, Role::DeltaSweep))
+        .collect();
     if !delta_runs.is_empty() {
         let _ = writeln!(
             s,
@@ -242,17 +322,17 @@ fn markdown(
             let _ = writeln!(
                 s,
                 "| {} | {} | {} | {} | {} |",
-                r["name"].as_str().unwrap_or(""),
-                fmt(r["rms_p_z"].as_f64(), 3),
-                fmt(r["max_force_jump_z"].as_f64(), 3),
-                fmt(r["max_force_rate_jump_z"].as_f64(), 3),
-                fmt(r["min_force_after_contact_z"].as_f64(), 2)
+                r.name,
+                fmt(r.rms_p_z, 3),
+                fmt(r.max_force_jump_z, 3),
+                fmt(r.max_force_rate_jump_z, 3),
+                fmt(r.min_force_after_contact_z, 2)
             );
         }
         let bounced: Vec<&str> = delta_runs
             .iter()
-            .filter(|r| r["min_force_after_contact_z"].as_f64() == Some(0.0))
-            .filter_map(|r| r["name"].as_str())
+            .filter(|r| r.min_force_after_contact_z == Some(0.0))
+            .map(|r| r.name.as_str())
             .collect();
         let _ = writeln!(
             s,
@@ -315,8 +395,7 @@ fn markdown(
             fmt(r.pooled.map(|f| f.r2), 2)
         );
     }
-    let a_fit = summary["a_fit"].as_f64();
-    let a_nom = summary["a_fit_nominal"].as_f64();
+    let (a_fit, a_nom) = (summary.a_fit, summary.a_fit_nominal);
     let _ = writeln!(
         s,
         "\n**Fitted a = {} (current inertia), {} (nominal inertia); the paper reports a = {}.**",
@@ -419,12 +498,12 @@ fn markdown(
         s,
         "- **Force continuity (aim i)**: {continuity}; see the table and `force_at_switch.svg`."
     );
-    let paper = runs.iter().find(|r| r["experiment"] == "paper");
-    let n_range = paper.map(|r| {
+    let task = runs.iter().find(|r| has_role(r, Role::Task));
+    let n_range = task.map(|r| {
         (
-            r["n_z_min"].as_f64() == Some(0.0),
-            r["n_z_max"].as_f64() == Some(1.0),
-            r["n_z_intermediate_fraction"].as_f64().unwrap_or(0.0),
+            r.n_z_min == Some(0.0),
+            r.n_z_max == Some(1.0),
+            r.n_z_intermediate_fraction.unwrap_or(0.0),
         )
     });
     let duty = match n_range {

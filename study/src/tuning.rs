@@ -44,7 +44,7 @@ pub fn argmin(deltas: &[f64], costs: &[f64]) -> Option<f64> {
 }
 
 /// A least-squares line log(delta) = log(delta0_fit) + a log(m / m0).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PowerLaw {
     pub a: f64,
     pub delta0: f64,

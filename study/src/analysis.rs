@@ -7,42 +7,87 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use serde_json::{Value as Json, json};
+use serde::{Deserialize, Serialize};
 
 use super::figures::{self, Drawn};
+use super::metrics::Z;
 use super::trace::Trace;
 use super::tuning::{self, PowerLaw};
 use super::{Experiment, RunOutcome, TuningSpec};
 
-/// Element `i` (0-based) of a metrics.json array, as a number.
-fn elem(m: &Json, key: &str, i: usize) -> Option<f64> {
-    m[key].get(i).and_then(Json::as_f64)
-}
-
 /// A contact force above this (N) counts as touching the surface.
 const CONTACT_FORCE: f64 = 5.0;
 
-/// One row of summary.json's `runs`.
-pub(super) fn run_row(run: &RunOutcome) -> Json {
-    let m = &run.metrics;
-    let mut row = json!({
-        "name": format!("{}/{}", run.experiment, run.name),
-        "experiment": run.experiment,
-        "status": if run.ok { "ok" } else { "failed" },
-        "max_force_jump_z": elem(m, "force_jump", 2),
-        "max_force_rate_jump_z": elem(m, "force_rate_jump", 2),
-        "rms_p_z": elem(m, "rms_p", 2),
-        "switches_z": elem(m, "switches", 2),
-        "force_overshoot": m["force_overshoot"].as_f64(),
-        "torque_rate_saturations": m["torque_rate_saturations"].as_f64(),
-        "wall_s": m["wall_time"].as_f64(),
-    });
-    for (k, v) in &run.modes {
-        row[k] = json!(v);
-    }
+/// One row of summary.json's `runs`: a run's metrics along z, its controller modes and swept
+/// values, and what its trace shows.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RunRow {
+    /// `experiment/run`.
+    pub name: String,
+    pub experiment: String,
+    /// "ok" or "failed".
+    pub status: String,
+    pub max_force_jump_z: Option<f64>,
+    pub max_force_rate_jump_z: Option<f64>,
+    pub rms_p_z: Option<f64>,
+    pub switches_z: Option<u64>,
+    pub force_overshoot: Option<f64>,
+    pub torque_rate_saturations: Option<u64>,
+    /// The run's wall time (s).
+    pub wall_s: f64,
+    /// The controller's effective modes (items of `switch.init` and the three below).
+    #[serde(rename = "switch.init")]
+    pub switch_init: String,
+    #[serde(rename = "delta.mode")]
+    pub delta_mode: String,
+    #[serde(rename = "n.mode")]
+    pub n_mode: String,
+    #[serde(rename = "n.stiffness")]
+    pub n_stiffness: String,
+    /// The range of n_z from the first tick on (row 0 holds the outputs before it), and the
+    /// fraction of ticks strictly between 0 and 1; absent without a trace.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub n_z_min: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub n_z_max: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub n_z_intermediate_fraction: Option<f64>,
+    /// The smallest contact force after the first touch (0: the robot bounced off; null: it
+    /// never touched).
+    pub min_force_after_contact_z: Option<f64>,
+    /// The other swept values, by parameter (`controller.delta0[3]` = "0.3").
+    #[serde(flatten)]
+    pub values: BTreeMap<String, String>,
+}
+
+/// The summary row of one run.
+pub(super) fn run_row(run: &RunOutcome) -> RunRow {
+    let m = &run.metrics.metrics;
+    let mode = |k: &str| run.mode(k).to_string();
+    let mut row = RunRow {
+        name: format!("{}/{}", run.experiment, run.name),
+        experiment: run.experiment.clone(),
+        status: if run.ok { "ok" } else { "failed" }.to_string(),
+        max_force_jump_z: m.force_jump[Z],
+        max_force_rate_jump_z: m.force_rate_jump[Z],
+        rms_p_z: m.rms_p[Z],
+        switches_z: m.switches[Z],
+        force_overshoot: m.force_overshoot,
+        torque_rate_saturations: m.torque_rate_saturations,
+        wall_s: run.metrics.wall_time,
+        switch_init: mode("switch.init"),
+        delta_mode: mode("delta.mode"),
+        n_mode: mode("n.mode"),
+        n_stiffness: mode("n.stiffness"),
+        ..RunRow::default()
+    };
     for (k, v) in &run.values {
-        if !k.starts_with("controller.") || !super::MODES.contains(&&k["controller.".len()..]) {
-            row[k] = json!(crate::batch::show(v));
+        let is_mode = k
+            .split_once('.')
+            .is_some_and(|(_, local)| super::MODES.contains(&local));
+        if !is_mode {
+            row.values
+                .insert(k.clone(), orchestrator::batch::show(v));
         }
     }
     if let Ok(tr) = Trace::read(&run.dir.join("results.csv")) {
@@ -52,15 +97,15 @@ pub(super) fn run_row(run: &RunOutcome) -> Json {
             let lo = n.iter().copied().fold(f64::INFINITY, f64::min);
             let hi = n.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             let mid = n.iter().filter(|&&x| x > 1e-6 && x < 1.0 - 1e-6).count();
-            row["n_z_min"] = json!(lo);
-            row["n_z_max"] = json!(hi);
-            row["n_z_intermediate_fraction"] = json!(mid as f64 / n.len().max(1) as f64);
+            row.n_z_min = Some(lo);
+            row.n_z_max = Some(hi);
+            row.n_z_intermediate_fraction = Some(mid as f64 / n.len().max(1) as f64);
         }
         // The smallest contact force after the first touch (0: the robot bounced off).
         if let Ok(f) = tr.col("plant.F_ext[3]") {
             let touch = f.iter().position(|&x| x > CONTACT_FORCE);
-            row["min_force_after_contact_z"] =
-                json!(touch.map(|k| f[k..].iter().copied().fold(f64::INFINITY, f64::min)));
+            row.min_force_after_contact_z =
+                touch.map(|k| f[k..].iter().copied().fold(f64::INFINITY, f64::min));
         }
     }
     row
@@ -225,7 +270,7 @@ pub(super) fn tuning_study(
     // Figs. 7 and 9 for the middle (K, n) group, current reading.
     if let Some((&(k, n), by_m)) = curves.iter().nth(curves.len() / 2) {
         // At most one curve per palette colour, evenly spread over the inertias.
-        let every = by_m.len().div_ceil(crate::figure::PALETTE.len()).max(1);
+        let every = by_m.len().div_ceil(super::figure::PALETTE.len()).max(1);
         let lines: Vec<(String, Vec<f64>, Vec<f64>)> = by_m
             .iter()
             .step_by(every)

@@ -1,0 +1,68 @@
+//! `cosim`, the product's command line: the generic master's commands
+//! (`orchestrator::cli`) with the paper's study plugged in: its metrics of switching and
+//! force in every run and sweep (`study::metrics::SwitchMetrics`), `cosim study`, and the
+//! product FMUs' models linked for `--native`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use orchestrator::cli::{self, Global};
+use orchestrator::native;
+use study::metrics::SwitchMetrics;
+
+/// Co-simulate FMI 2.0 Co-Simulation FMUs: fixed step, Jacobi.
+#[derive(Parser)]
+#[command(name = "cosim", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+    #[command(flatten)]
+    global: Global,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    #[command(flatten)]
+    Master(cli::Command),
+    /// Run a study file's experiments (batch, all cores) and write the analysis: figures
+    /// (SVG), report.md and summary.json (`cargo xtask demo` runs scenarios/study.toml).
+    Study {
+        /// The study file (TOML).
+        study: PathBuf,
+        /// Output directory (one folder per experiment, the figures, report.md, summary.json).
+        #[arg(long, short)]
+        out: PathBuf,
+        /// Worker threads (default: the number of cores).
+        #[arg(long, short)]
+        jobs: Option<usize>,
+        /// Apply each experiment's `quick` changes (short horizons, coarse grids).
+        #[arg(long)]
+        quick: bool,
+    },
+}
+
+fn main() -> ExitCode {
+    let args = Cli::parse();
+    native::register::<hybrid_controller::HybridController>();
+    native::register::<panda_environment::PandaEnvironment>();
+    cli::exit(match args.command {
+        Command::Master(command) => cli::execute(command, &args.global, &SwitchMetrics),
+        Command::Study {
+            study,
+            out,
+            jobs,
+            quick,
+        } => {
+            let opts = study::StudyOptions {
+                fmu_dir: args.global.fmu_dir.clone(),
+                jobs: jobs.unwrap_or_else(cli::cores),
+                quick,
+                progress: true,
+            };
+            study::run(&study, &out, &opts).map(|_| {
+                eprintln!("cosim: study -> {}", out.join("report.md").display());
+            })
+        }
+    })
+}
