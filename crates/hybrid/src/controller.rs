@@ -1,26 +1,33 @@
 //! The controller: inputs, outputs, state and the tick (DESIGN.md section 3).
 //!
-//! Order of one tick at time t (inputs read at t, outputs are this tick's command):
-//! 1. check dt and the inputs used by the robot mode (state untouched on error);
-//! 2. robot terms: panda mode evaluates the model (pose, J, J'q', M, C q', g, Mx); Cartesian mode
-//!    takes x_in, dx_in, Mx_in;
-//! 3. gains in force approach the tuned parameters (`gain_filter_tau`);
-//! 4. e = x - x0 (log-map orientation error), ev = x' - dx0, F_IMP (eq. 4) for all DoFs;
-//!    backward differences x'' and F_IMP' (optional low-pass);
-//! 5. stiffness for the n law (input or estimator), clocks advance (eq. 11, 17, 22);
-//! 6. per DoF: impedance phase -> F_IMP,i (and the initialisation helpers are maintained);
-//!    switch to admittance -> initialise (e_d, e_d') by `switch_init`, F_ADM,i;
-//!    admittance phase -> F_ADM,i (eq. 9);
-//! 7. panda mode: tau (eq. 3) + null space, rate limit, saturation;
-//! 8. the virtual states (admittance, x_ref, differential helper) advance to t + dt by the exact
-//!    ZOH discretisation with F_env held.
+//! Order of one tick at time t (inputs read at t, outputs are this tick's command), one private
+//! step function each, called in this order by [`Controller::tick`]:
+//! 1. `check_tick`: dt and the inputs used by the robot mode;
+//! 2. `robot_terms`: panda mode evaluates the model (pose, J, J'q', M, C q', g, Mx); Cartesian
+//!    mode takes x_in, dx_in, Mx_in;
+//! 3. `gains_in_force`: the gains approach the tuned parameters (`gain_filter_tau`);
+//! 4. `impedance`: e = x - x0 (log-map orientation error), ev = x' - dx0, Dd (eq. 23), F_IMP
+//!    (eq. 4) for all DoFs; backward differences x'' and F_IMP' (optional low-pass);
+//! 5. `stiffness_and_clocks`: per DoF the stiffness for the n law (input or estimator), the
+//!    clock advances (eqs. 11, 17, 22);
+//! 6. `laws`: per DoF, impedance phase -> F_IMP,i (and the initialisation helpers are
+//!    maintained); switch to admittance -> initialise (e_d, e_d') by `switch.init`, F_ADM,i;
+//!    admittance phase -> F_ADM,i (eq. 9); the outputs x_d, x_ref and p;
+//! 7. `advance_virtual_states`: the virtual states (admittance, x_ref, differential helper)
+//!    advance to t + dt by the exact ZOH discretisation with F_env held;
+//! 8. `torque`: panda mode tau (eq. 3) + null space, rate limit, saturation;
+//! 9. `check_results`: the outputs and the state are finite.
+//!
+//! Steps 3-9 work on a copy of the state, committed with the outputs only after step 9: a
+//! rejected tick changes nothing. Steps 7 and 8 are independent (8 reads F_CTRL and the robot
+//! terms, 7 the errors and F_env).
 
 use nalgebra::{Matrix6, Rotation3, Vector3, Vector6};
-use panda::{Data, Panda, PandaError};
+use panda::{Data, Matrix6x7, Panda, PandaError};
 use serde::{Deserialize, Serialize};
 
 use crate::Vector7;
-use crate::admittance::f_adm;
+use crate::admittance;
 use crate::estimator::{EstimatorSettings, StiffnessEstimator};
 use crate::impedance;
 use crate::init::{self, InitInputs};
@@ -448,14 +455,45 @@ impl Controller {
 
     /// One control tick of length `dt` with the inputs at its start. On error nothing changes.
     pub fn tick(&mut self, u: &Inputs, dt: f64) -> Result<&Outputs, TickError> {
+        self.check_tick(u, dt)?;
+        let robot = self.robot_terms(u)?;
+        let p = &self.params;
+        let mut next = self.state; // work on a copy, committed at the end (State is Copy)
+        next.gains_in_force(p, dt);
+        let imp = next.impedance(p, u, &robot, dt);
+        let mut out = Outputs {
+            x: robot.x,
+            mx: robot.mx.diagonal(),
+            f_imp: imp.f_imp,
+            time: next.time,
+            ..Outputs::default()
+        };
+        let events = next.stiffness_and_clocks(p, u, &robot, &imp.e, dt, &mut out);
+        next.laws(p, u, &imp, &events, dt, &mut out);
+        next.advance_virtual_states(u, &imp, dt);
+        next.torque(p, &self.data, robot.jt_pinv.as_ref(), u, dt, &mut out);
+        check_results(&out, &next)?;
+
+        next.time += dt;
+        next.started = true;
+        self.state = next;
+        self.outputs = out;
+        Ok(&self.outputs)
+    }
+
+    /// Step 1: dt finite and > 0, the inputs the robot mode uses finite (Mx_in > 0).
+    fn check_tick(&self, u: &Inputs, dt: f64) -> Result<(), TickError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(TickError::BadDt(dt));
         }
-        self.check_inputs(u)?;
-        let p = &self.params;
+        self.check_inputs(u)
+    }
 
-        // 2. robot terms
-        let (pos, rot, pose, vel, mx, jdq, jt_pinv) = match p.robot_mode {
+    /// Step 2: the robot terms. Panda mode evaluates the model at (q, q'); Cartesian mode
+    /// takes x_in, dx_in and Mx = diag(Mx_in).
+    fn robot_terms(&mut self, u: &Inputs) -> Result<Robot, TickError> {
+        let p = &self.params;
+        Ok(match p.robot_mode {
             RobotMode::Panda => {
                 panda::compute_all_terms(&self.model, &mut self.data, &u.q, &u.dq)?;
                 let d = &self.data;
@@ -467,75 +505,125 @@ impl Controller {
                     }
                     kind => (panda::cartesian_inertia(d, kind)?, None),
                 };
-                let jdq = if p.jdot_compensation {
+                let jdot_qdot = if p.jdot_compensation {
                     d.jdot_qdot
                 } else {
                     Vector6::zeros()
                 };
-                (
-                    d.tcp.translation.vector,
-                    Rotation3::from_matrix_unchecked(d.tcp_rotation),
-                    d.pose,
-                    d.twist,
+                Robot {
+                    position: d.tcp.translation.vector,
+                    rotation: Rotation3::from_matrix_unchecked(d.tcp_rotation),
+                    x: d.pose,
+                    dx: d.twist,
                     mx,
-                    jdq,
+                    jdot_qdot,
                     jt_pinv,
-                )
+                }
             }
-            RobotMode::Cartesian => (
-                Vector3::new(u.x_in[0], u.x_in[1], u.x_in[2]),
-                rotation_from_rpy(u.x_in[3], u.x_in[4], u.x_in[5]),
-                u.x_in,
-                u.dx_in,
-                Matrix6::from_diagonal(&u.mx_in),
-                Vector6::zeros(),
-                None,
-            ),
-        };
+            RobotMode::Cartesian => Robot {
+                position: Vector3::new(u.x_in[0], u.x_in[1], u.x_in[2]),
+                rotation: rotation_from_rpy(u.x_in[3], u.x_in[4], u.x_in[5]),
+                x: u.x_in,
+                dx: u.dx_in,
+                mx: Matrix6::from_diagonal(&u.mx_in),
+                jdot_qdot: Vector6::zeros(),
+                jt_pinv: None,
+            },
+        })
+    }
+}
 
-        let mut s = self.state; // work on a copy, committed at the end (State is Copy)
-        // 3. gains in force
-        if s.started && s.gains != Gains::of(p) {
+/// The robot terms of one tick (step 2).
+struct Robot {
+    /// TCP position (base frame).
+    position: Vector3<f64>,
+    /// TCP orientation R.
+    rotation: Rotation3<f64>,
+    /// Measured pose x `[position; roll, pitch, yaw]`.
+    x: Vector6<f64>,
+    /// Measured twist x'.
+    dx: Vector6<f64>,
+    /// Cartesian inertia Mx (eq. 5, or the dynamically consistent one).
+    mx: Matrix6<f64>,
+    /// J'q' of eq. 4 (zero in Cartesian mode or with `jdot.compensation` off).
+    jdot_qdot: Vector6<f64>,
+    /// (J^T)^+ of eq. 5 (panda mode with `cartesian.inertia` = pseudoinverse).
+    jt_pinv: Option<Matrix6x7>,
+}
+
+/// The target impedance terms of one tick (step 4).
+struct Impedance {
+    /// Setpoint orientation R0.
+    r0: Rotation3<f64>,
+    /// e = x - x0 (log-map orientation error).
+    e: Vector6<f64>,
+    /// ev = x' - dx0.
+    ev: Vector6<f64>,
+    /// Dd = 2 hd sqrt(Kd Md) of the gains in force (eq. 23).
+    dd: Vector6<f64>,
+    /// F_IMP (eq. 4).
+    f_imp: Vector6<f64>,
+}
+
+impl State {
+    /// Step 3: the gains in force approach the tuned parameters with time constant
+    /// `gain_filter_tau` (they start at them at the first tick).
+    fn gains_in_force(&mut self, p: &Params, dt: f64) {
+        if self.started && self.gains != Gains::of(p) {
             let alpha = if p.gain_filter_tau > 0.0 {
                 1.0 - (-dt / p.gain_filter_tau).exp()
             } else {
                 1.0
             };
-            s.gains.approach(p, alpha);
-        } else if !s.started {
-            s.gains = Gains::of(p);
+            self.gains.approach(p, alpha);
+        } else if !self.started {
+            self.gains = Gains::of(p);
         }
-        let g = s.gains;
+    }
+
+    /// Step 4: e, ev, Dd (eq. 23) and F_IMP (eq. 4) for all DoFs; the estimates of x'' and
+    /// F_IMP' advance by backward differences (low-pass with `deriv_cutoff`).
+    fn impedance(&mut self, p: &Params, u: &Inputs, robot: &Robot, dt: f64) -> Impedance {
+        let g = &self.gains;
         let dd = g.dd();
-
-        // 4. errors, F_IMP, derivative estimates
         let r0 = rotation_from_rpy(u.x0[3], u.x0[4], u.x0[5]);
-        let e = pose_error_r0(&pos, &rot, &u.x0, &r0);
-        let ev = vel - u.dx0;
-        let f_imp = impedance::f_imp(&mx, &g.md, &g.kd, &dd, &e, &ev, &u.ddx0, &u.f_ext, &jdq);
-        if s.started {
+        let e = pose_error_r0(&robot.position, &robot.rotation, &u.x0, &r0);
+        let ev = robot.dx - u.dx0;
+        let (mx, jdq) = (&robot.mx, &robot.jdot_qdot);
+        let f_imp = impedance::f_imp(mx, &g.md, &g.kd, &dd, &e, &ev, &u.ddx0, &u.f_ext, jdq);
+        if self.started {
             let alpha = lowpass_alpha(p.deriv_cutoff, dt);
-            let raw_acc = (vel - s.prev_dx) / dt;
-            let raw_df = (f_imp - s.prev_f_imp) / dt;
-            s.acc += (raw_acc - s.acc) * alpha;
-            s.df_imp += (raw_df - s.df_imp) * alpha;
-            s.acc.apply(|v| *v = flush(*v));
-            s.df_imp.apply(|v| *v = flush(*v));
+            let ddx = (robot.dx - self.prev_dx) / dt;
+            let df_imp = (f_imp - self.prev_f_imp) / dt;
+            self.acc += (ddx - self.acc) * alpha;
+            self.df_imp += (df_imp - self.df_imp) * alpha;
+            self.acc.apply(|v| *v = flush(*v));
+            self.df_imp.apply(|v| *v = flush(*v));
         }
-        s.prev_dx = vel;
-        s.prev_f_imp = f_imp;
-
-        let mut out = Outputs {
-            x: pose,
+        self.prev_dx = robot.dx;
+        self.prev_f_imp = f_imp;
+        Impedance {
+            r0,
+            e,
+            ev,
+            dd,
             f_imp,
-            time: s.time,
-            ..Outputs::default()
-        };
-        let mut e_d_shown = Vector6::zeros();
-        let mut e_ref_now = Vector6::zeros();
+        }
+    }
 
-        for i in 0..6 {
-            // 5. stiffness and clock
+    /// Step 5: per DoF, the stiffness K_hat for the n law (`n.stiffness`: the input K_env or
+    /// the estimator, updated here) and the clock's advance (eqs. 11, 17, 22).
+    fn stiffness_and_clocks(
+        &mut self,
+        p: &Params,
+        u: &Inputs,
+        robot: &Robot,
+        e: &Vector6<f64>,
+        dt: f64,
+        out: &mut Outputs,
+    ) -> [Event; 6] {
+        let mut events = [Event::None; 6];
+        for (i, event) in events.iter_mut().enumerate() {
             let settings = EstimatorSettings {
                 lambda: p.est_lambda,
                 f_on: p.est_f_on[i],
@@ -544,15 +632,15 @@ impl Controller {
                 k_lo: p.est_k_lo,
                 k_hi: p.est_k_hi,
             };
-            let coord = if i < 3 { pos[i] } else { e[i] };
-            s.est[i].update(coord, vel[i], u.f_ext[i], &settings);
-            let k = match p.n_stiffness {
+            // The estimator's coordinate: the position, or the orientation error.
+            let x = if i < 3 { robot.position[i] } else { e[i] };
+            self.est[i].update(x, robot.dx[i], u.f_ext[i], &settings);
+            let k_hat = match p.n_stiffness {
                 NStiffness::Input => u.k_env[i],
-                NStiffness::Estimated => s.est[i].k_hat(),
+                NStiffness::Estimated => self.est[i].k_hat(),
             };
-            out.k_hat[i] = k;
-            out.contact[i] = s.est[i].in_contact();
-            out.mx[i] = mx[(i, i)];
+            out.k_hat[i] = k_hat;
+            out.contact[i] = self.est[i].in_contact();
             let laws = Laws {
                 n_mode: p.n_mode,
                 n_fixed: p.n_fixed[i],
@@ -567,173 +655,236 @@ impl Controller {
                 a: p.a[i],
                 delta_min: p.delta_min,
                 delta_max: p.delta_max,
-                k,
-                m: mx[(i, i)],
+                k: k_hat,
+                m: robot.mx[(i, i)],
             };
-            let d = &mut s.dof[i];
-            let event = d.clock.advance(s.time, dt, &laws);
-            let (md, kd, ddi, kp, kv) = (g.md[i], g.kd[i], dd[i], g.kp[i], g.kv[i]);
-            d.zoh.update(md, ddi, kd, dt);
-            let ii = InitInputs {
-                e: e[i],
-                ev: ev[i],
-                av: s.acc[i] - u.ddx0[i],
-                dx0: u.dx0[i],
-                ddx0: u.ddx0[i],
-                f_imp: f_imp[i],
-                df_imp: s.df_imp[i],
-                f_env: u.f_ext[i],
-                md,
-                dd: ddi,
-                kd,
-                kp,
-                kv,
-                dt,
-            };
-            let ii_cand = if p.switch_init == SwitchInit::Ott {
-                ii.ott_view()
-            } else {
-                ii
-            };
-            match event {
-                Event::Start => {
-                    d.e_d = e[i];
-                    d.de_d = ev[i];
-                    d.cand = ii_cand.ev;
-                    d.e_d_diff = e[i];
-                    d.e_ref = e[i];
-                    d.de_ref = ev[i];
-                }
-                Event::ToImpedance => {
-                    d.cand = d.de_d;
-                    d.e_d_diff = d.e_d;
-                }
-                _ => {}
-            }
-            // 6. the law of this DoF
-            let f = match d.clock.phase {
-                Phase::Impedance => {
-                    d.cand = ii_cand.eq14_candidate(d.cand);
-                    e_d_shown[i] = if p.switch_init == SwitchInit::Differential {
-                        d.e_d_diff
-                    } else {
-                        ii_cand.eq13(d.cand)
-                    };
-                    f_imp[i]
-                }
-                Phase::Admittance => {
-                    if event == Event::ToAdmittance {
-                        d.cand = ii_cand.eq14_candidate(d.cand);
-                        let pair = init::initialise(
-                            p.switch_init,
-                            &ii,
-                            d.cand,
-                            d.e_d_diff,
-                            p.iter_tol,
-                            p.iter_step,
-                            p.iter_max,
-                        );
-                        d.e_d = pair.e_d;
-                        d.de_d = pair.de_d;
-                        let f = f_adm(kp, kv, e[i], ev[i], d.e_d, d.de_d);
-                        d.f_jump = f - f_imp[i];
-                        d.df_jump = ii.rate_mismatch(d.e_d, d.de_d);
-                        out.switched[i] = true;
-                        f
-                    } else {
-                        f_adm(kp, kv, e[i], ev[i], d.e_d, d.de_d)
-                    }
-                }
-            };
-            e_d_shown[i] = if d.clock.phase == Phase::Admittance {
-                d.e_d
-            } else {
-                e_d_shown[i]
-            };
-            out.f_ctrl[i] = f;
-            out.adm[i] = d.clock.phase == Phase::Admittance;
-            out.n[i] = d.clock.n;
-            out.delta[i] = d.clock.delta;
-            out.f_jump[i] = d.f_jump;
-            out.df_jump[i] = d.df_jump;
-            e_ref_now[i] = d.e_ref;
-
-            // 8. advance the virtual states to t + dt (F_env held over the tick)
-            if d.clock.phase == Phase::Admittance {
-                (d.e_d, d.de_d) = d.zoh.step(d.e_d, d.de_d, u.f_ext[i]);
-            } else {
-                let u15 = (f_imp[i] + kp * e[i] + kv * ev[i]) / kv;
-                d.e_d_diff = d.zoh.first_order(d.e_d_diff, u15, kp / kv, dt);
-            }
-            (d.e_ref, d.de_ref) = d.zoh.step(d.e_ref, d.de_ref, u.f_ext[i]);
+            *event = self.dof[i].clock.advance(self.time, dt, &laws);
         }
-        out.x_d = pose_plus_r0(&u.x0, &e_d_shown, &r0);
-        out.x_ref = pose_plus_r0(&u.x0, &e_ref_now, &r0);
-        out.p = e - e_ref_now;
+        events
+    }
 
-        // 7. torque
+    /// Step 6: per DoF, the law of its phase ([`Dof::law`]) gives F_CTRL,i; the outputs
+    /// x_d = x0 + e_d, x_ref = x0 + e_ref (eq. 20) and p = x - x_ref, before step 7 advances
+    /// the virtual states.
+    fn laws(
+        &mut self,
+        p: &Params,
+        u: &Inputs,
+        imp: &Impedance,
+        events: &[Event; 6],
+        dt: f64,
+        out: &mut Outputs,
+    ) {
+        let mut e_d = Vector6::zeros();
+        let mut e_ref = Vector6::zeros();
+        for (i, &event) in events.iter().enumerate() {
+            let init_in = self.init_inputs(i, u, imp, dt);
+            let eq14_in = if p.switch_init == SwitchInit::Ott {
+                init_in.ott_view()
+            } else {
+                init_in
+            };
+            let dof = &mut self.dof[i];
+            let (f_ctrl, e_d_i, switched) = dof.law(event, &init_in, &eq14_in, p);
+            out.f_ctrl[i] = f_ctrl;
+            out.adm[i] = dof.clock.phase == Phase::Admittance;
+            out.switched[i] = switched;
+            out.n[i] = dof.clock.n;
+            out.delta[i] = dof.clock.delta;
+            out.f_jump[i] = dof.f_jump;
+            out.df_jump[i] = dof.df_jump;
+            e_d[i] = e_d_i;
+            e_ref[i] = dof.e_ref;
+        }
+        out.x_d = pose_plus_r0(&u.x0, &e_d, &imp.r0);
+        out.x_ref = pose_plus_r0(&u.x0, &e_ref, &imp.r0);
+        out.p = imp.e - e_ref;
+    }
+
+    /// What the initialisations of DoF `i` see at this tick (section 3.1).
+    fn init_inputs(&self, i: usize, u: &Inputs, imp: &Impedance, dt: f64) -> InitInputs {
+        let g = &self.gains;
+        InitInputs {
+            e: imp.e[i],
+            ev: imp.ev[i],
+            av: self.acc[i] - u.ddx0[i],
+            dx0: u.dx0[i],
+            ddx0: u.ddx0[i],
+            f_imp: imp.f_imp[i],
+            df_imp: self.df_imp[i],
+            f_env: u.f_ext[i],
+            md: g.md[i],
+            dd: imp.dd[i],
+            kd: g.kd[i],
+            kp: g.kp[i],
+            kv: g.kv[i],
+            dt,
+        }
+    }
+
+    /// Step 7: the virtual states advance to t + dt by the exact ZOH discretisation with
+    /// F_env held: (e_d, e_d') by eq. 8 in the admittance phase, the differential state e_d by
+    /// eq. 15 in the impedance phase, and e_ref = x_ref - x0 by eq. 1 (eq. 20) always.
+    fn advance_virtual_states(&mut self, u: &Inputs, imp: &Impedance, dt: f64) {
+        let g = &self.gains;
+        for (i, dof) in self.dof.iter_mut().enumerate() {
+            let (md, kd, kp, kv) = (g.md[i], g.kd[i], g.kp[i], g.kv[i]);
+            dof.zoh.update(md, imp.dd[i], kd, dt);
+            if dof.clock.phase == Phase::Admittance {
+                (dof.e_d, dof.de_d) = dof.zoh.step(dof.e_d, dof.de_d, u.f_ext[i]);
+            } else {
+                // Eq. 15 as e_d' = forcing - (Kp / Kv) e_d.
+                let forcing = (imp.f_imp[i] + kp * imp.e[i] + kv * imp.ev[i]) / kv;
+                dof.e_d_diff = dof.zoh.first_order(dof.e_d_diff, forcing, kp / kv, dt);
+            }
+            (dof.e_ref, dof.de_ref) = dof.zoh.step(dof.e_ref, dof.de_ref, u.f_ext[i]);
+        }
+    }
+
+    /// Step 8 (panda mode): tau = J^T F_CTRL + C q' + null-space posture torque (eq. 3), rate
+    /// limited and saturated; + g(q) with `output.gravity`. Cartesian mode: tau stays 0.
+    fn torque(
+        &mut self,
+        p: &Params,
+        data: &Data,
+        jt_pinv: Option<&Matrix6x7>,
+        u: &Inputs,
+        dt: f64,
+        out: &mut Outputs,
+    ) {
         if p.robot_mode == RobotMode::Panda {
-            let d = &self.data;
             // Limits act on the command without gravity, as franka_ros limits the torque it
             // sends (libfranka's torque command excludes gravity): so a controller that adds
             // g(q) and a Franka-like plant that adds it give the same torque bit for bit.
-            let (x, k, dn) = (jt_pinv.as_ref(), g.ns_k, g.ns_d);
-            let tau_ns = torque::nullspace_torque(&d.jacobian, x, &u.q, &u.dq, &p.q_ns, k, dn);
-            let mut tau = d.jacobian.transpose() * out.f_ctrl + d.coriolis + tau_ns;
-            let (r, sat) =
-                torque::limit(&mut tau, Some(&s.prev_tau), p.tau_rate_max, dt, &p.tau_max);
-            s.rate_count += r as u64;
-            s.sat_count += sat as u64;
-            s.prev_tau = tau;
+            let (j, k, d) = (&data.jacobian, self.gains.ns_k, self.gains.ns_d);
+            let tau_ns = torque::nullspace_torque(j, jt_pinv, &u.q, &u.dq, &p.q_ns, k, d);
+            let mut tau = j.transpose() * out.f_ctrl + data.coriolis + tau_ns;
+            let (rate_limited, saturated) = torque::limit(
+                &mut tau,
+                Some(&self.prev_tau),
+                p.tau_rate_max,
+                dt,
+                &p.tau_max,
+            );
+            self.rate_count += rate_limited as u64;
+            self.sat_count += saturated as u64;
+            self.prev_tau = tau;
             if p.output_gravity {
-                tau += d.gravity;
+                tau += data.gravity;
             }
             out.tau = tau;
         }
-        out.tau_rate_limited = s.rate_count;
-        out.tau_saturated = s.sat_count;
-
-        if !out.f_ctrl.iter().all(|v| v.is_finite()) {
-            return Err(TickError::NonFiniteResult("F_ctrl"));
-        }
-        if !out.tau.iter().all(|v| v.is_finite()) {
-            return Err(TickError::NonFiniteResult("tau"));
-        }
-        // Branch-free finiteness test: x * 0 is 0 for finite x and NaN otherwise.
-        let mut probe = 0.0;
-        for v in [
-            &out.x_d,
-            &out.x_ref,
-            &out.p,
-            &out.mx,
-            &out.k_hat,
-            &out.delta,
-            &out.f_jump,
-            &out.df_jump,
-            &out.x,
-            &out.f_imp,
-            &out.n,
-            &s.acc,
-            &s.df_imp,
-        ] {
-            for x in v.iter() {
-                probe += x * 0.0;
-            }
-        }
-        for d in &s.dof {
-            probe += [d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]
-                .iter()
-                .map(|x| x * 0.0)
-                .sum::<f64>();
-        }
-        if probe != 0.0 {
-            return Err(TickError::NonFiniteResult("outputs or state"));
-        }
-
-        s.time += dt;
-        s.started = true;
-        self.state = s;
-        self.outputs = out;
-        Ok(&self.outputs)
+        out.tau_rate_limited = self.rate_count;
+        out.tau_saturated = self.sat_count;
     }
+}
+
+impl Dof {
+    /// Step 6 for one DoF. At the first period's start the virtual states start at (e, ev);
+    /// back in impedance the eq. 14 candidate and the differential state restart from
+    /// (e_d, e_d'). Impedance phase: F_CTRL,i = F_IMP,i, the eq. 14 candidate e_d' advances
+    /// and the shown e_d is eq. 13 (or the differential state). Switch to admittance: (e_d, e_d')
+    /// by `switch.init`, F_jump and dF_jump. Admittance phase: F_CTRL,i = F_ADM,i (eq. 9).
+    /// `init_in` is what the initialisations see, `eq14_in` its eqs. 13-14 view (Ott's for
+    /// `ott`). Returns (F_CTRL,i, e_d shown, switched at this tick).
+    fn law(
+        &mut self,
+        event: Event,
+        init_in: &InitInputs,
+        eq14_in: &InitInputs,
+        p: &Params,
+    ) -> (f64, f64, bool) {
+        match event {
+            Event::Start => {
+                self.e_d = init_in.e;
+                self.de_d = init_in.ev;
+                self.cand = eq14_in.ev;
+                self.e_d_diff = init_in.e;
+                self.e_ref = init_in.e;
+                self.de_ref = init_in.ev;
+            }
+            Event::ToImpedance => {
+                self.cand = self.de_d;
+                self.e_d_diff = self.e_d;
+            }
+            _ => {}
+        }
+        let (kp, kv, e, ev) = (init_in.kp, init_in.kv, init_in.e, init_in.ev);
+        match self.clock.phase {
+            Phase::Impedance => {
+                self.cand = eq14_in.eq14_candidate(self.cand);
+                let e_d = if p.switch_init == SwitchInit::Differential {
+                    self.e_d_diff
+                } else {
+                    eq14_in.eq13(self.cand)
+                };
+                (init_in.f_imp, e_d, false)
+            }
+            Phase::Admittance if event == Event::ToAdmittance => {
+                self.cand = eq14_in.eq14_candidate(self.cand);
+                let pair = init::initialise(
+                    p.switch_init,
+                    init_in,
+                    self.cand,
+                    self.e_d_diff,
+                    p.iter_tol,
+                    p.iter_step,
+                    p.iter_max,
+                );
+                self.e_d = pair.e_d;
+                self.de_d = pair.de_d;
+                let f_adm = admittance::f_adm(kp, kv, e, ev, self.e_d, self.de_d);
+                self.f_jump = f_adm - init_in.f_imp;
+                self.df_jump = init_in.rate_mismatch(self.e_d, self.de_d);
+                (f_adm, self.e_d, true)
+            }
+            Phase::Admittance => (
+                admittance::f_adm(kp, kv, e, ev, self.e_d, self.de_d),
+                self.e_d,
+                false,
+            ),
+        }
+    }
+}
+
+/// Step 9: F_CTRL, tau, the other outputs and the state are finite (else the tick is
+/// rejected and nothing is committed).
+fn check_results(out: &Outputs, next: &State) -> Result<(), TickError> {
+    if !out.f_ctrl.iter().all(|v| v.is_finite()) {
+        return Err(TickError::NonFiniteResult("F_ctrl"));
+    }
+    if !out.tau.iter().all(|v| v.is_finite()) {
+        return Err(TickError::NonFiniteResult("tau"));
+    }
+    // Branch-free finiteness test: x * 0 is 0 for finite x and NaN otherwise.
+    let mut probe = 0.0;
+    for v in [
+        &out.x_d,
+        &out.x_ref,
+        &out.p,
+        &out.mx,
+        &out.k_hat,
+        &out.delta,
+        &out.f_jump,
+        &out.df_jump,
+        &out.x,
+        &out.f_imp,
+        &out.n,
+        &next.acc,
+        &next.df_imp,
+    ] {
+        for x in v.iter() {
+            probe += x * 0.0;
+        }
+    }
+    for d in &next.dof {
+        probe += [d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]
+            .iter()
+            .map(|x| x * 0.0)
+            .sum::<f64>();
+    }
+    if probe != 0.0 {
+        return Err(TickError::NonFiniteResult("outputs or state"));
+    }
+    Ok(())
 }
