@@ -8,15 +8,20 @@
 //! elements in the viewer's `sans-serif` font: without a font feature plotters only
 //! estimates text widths (from the byte length), which the layout uses.
 //!
+//! The coordinates, the log scale, the tick positions and the grid are plotters' own
+//! (`RangedCoordf64`, `LogCoord`); this module adds what plotters lacks: the automatic range,
+//! one label format per axis, clipping, line breaks at gaps and staircase lines.
+//!
 //! The output depends only on the input: the same figure gives a byte-identical file.
 
-use std::ops::Range;
 use std::path::Path;
 
 use anyhow::{Context, Result, anyhow};
-use plotters::coord::ranged1d::{
-    KeyPointHint, KeyPointWeight, NoDefaultFormatting, Ranged, ValueFormatter,
-};
+use plotters::coord::Shift;
+use plotters::coord::combinators::WithKeyPoints;
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
+use plotters::data::float::pretty_print_float;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -182,9 +187,11 @@ impl Layout {
                 }
             }
         };
-        let x = Axis::new(x_range, fig.log_x, (fig.width / 100).clamp(3, 10) as usize);
+        // At most this many labelled ticks (plotters' tick counts are upper bounds): a label
+        // every 80 pixels across, every 40 up.
+        let x = Axis::new(x_range, fig.log_x, (fig.width / 80).clamp(3, 12) as usize);
 
-        let y_ticks = (fig.panel_height / 45).clamp(3, 8) as usize;
+        let y_ticks = (fig.panel_height / 40).clamp(3, 10) as usize;
         let mut y = Vec::with_capacity(fig.panels.len());
         for (i, p) in fig.panels.iter().enumerate() {
             let mut ext = Extent::default();
@@ -247,7 +254,31 @@ fn fixed_range((lo, hi): (f64, f64), log: bool) -> Result<(f64, f64), String> {
     if log && lo <= 0.0 {
         return Err(format!("({lo}, {hi}) is not positive on a log axis"));
     }
+    if !usable(lo, hi, log) {
+        return Err(format!(
+            "({lo}, {hi}) is too wide or too narrow an axis range"
+        ));
+    }
     Ok((lo, hi))
+}
+
+/// Whether plotters can draw an axis over `lo < hi` (positive on a log axis): its width (in
+/// log10 space on a log axis) is finite, not lost in rounding and not subnormal (plotters'
+/// linear tick generator never returns on a range of infinite width, as from -1.1e308 to
+/// 1.1e308, and gives one tick on a subnormal one).
+fn usable(lo: f64, hi: f64, log: bool) -> bool {
+    let (a, b) = if log {
+        (lo.log10(), hi.log10())
+    } else {
+        (lo, hi)
+    };
+    let (w, width) = (b - a, hi - lo);
+    lo < hi
+        && (!log || lo > 0.0)
+        && w.is_finite()
+        && w > 1e-12 * a.abs().max(b.abs())
+        && width.is_finite()
+        && width > 1e-290
 }
 
 /// The smallest and largest value seen.
@@ -268,7 +299,7 @@ impl Extent {
 
 /// The axis range for data in `[lo, hi]`: a 5 % margin each side (in log10 space on a log
 /// axis); a constant gets +-10 % of its value (+-1 at zero; a factor 2 on a log axis).
-/// `None` when the range overflows.
+/// Plotters has no automatic range. `None` when the range is not [`usable`].
 fn auto_range(lo: f64, hi: f64, log: bool) -> Option<(f64, f64)> {
     let (a, b) = if log {
         (lo.log10(), hi.log10())
@@ -295,58 +326,88 @@ fn auto_range(lo: f64, hi: f64, log: bool) -> Option<(f64, f64)> {
     } else {
         (a, b)
     };
-    (lo.is_finite() && hi.is_finite() && lo < hi && (!log || lo > 0.0)).then_some((lo, hi))
+    usable(lo, hi, log).then_some((lo, hi))
 }
+
+/// Light grid lines per labelled tick that the mesh may draw on a linear axis (plotters asks
+/// its tick generator for this many times the labels).
+const LIGHT_LINES: usize = 5;
 
 /// How an axis labels its ticks.
 #[derive(Clone, Copy, Debug)]
 enum TickFormat {
-    /// Fixed point with this many decimals.
-    Fixed(usize),
-    /// Scientific with this many mantissa decimals.
-    Sci(usize),
-    /// Log axis ticks `m * 10^e`: plain for -3 <= e <= 4, else `me<e>`.
-    Decades,
+    /// Ticks `k * step` on a linear scale, all with the same notation and decimals: plotters'
+    /// own formatters write each label on its own (one axis could show `0.5` next to `1`, or
+    /// `1e4` next to `12000`, and `RangedCoordf64`'s never uses scientific notation).
+    Linear {
+        step: f64,
+        sci: bool,
+        decimals: usize,
+    },
+    /// `m * 10^e` ticks on a log scale, each by plotters' `pretty_print_float` (plain from
+    /// 0.001 to the thousands, else `me<e>`: 1e-4, 0.001, 0.01, ..., 1000, 1e4).
+    Pretty,
 }
 
-/// One axis (linear or log10) with precomputed ticks; the coordinate type of every panel.
+/// One axis of the figure (linear or log10): its range, its ticks as chosen by plotters'
+/// tick generators, and how their labels are written. Plotters maps and draws it (as
+/// `RangedCoordf64` or `LogCoord`, see [`Axis::linear`] and [`Axis::logarithmic`]); the
+/// axis's own transform serves the clipping, which plotters does not do.
 #[derive(Clone, Debug)]
 struct Axis {
     lo: f64,
     hi: f64,
     log: bool,
-    major: Vec<f64>,
-    minor: Vec<f64>,
+    /// The labelled ticks (bold grid lines).
+    bold: Vec<f64>,
+    /// The light grid lines of a log axis (a linear axis leaves them to plotters' mesh).
+    light: Vec<f64>,
+    /// How many labelled ticks the axis asks plotters for.
+    target: usize,
     format: TickFormat,
 }
 
 impl Axis {
-    /// An axis over `lo < hi` (positive when `log`) with about `target` labelled ticks.
+    /// An axis over a usable range (see [`usable`]) with at most about `target` labelled
+    /// ticks.
     fn new((lo, hi): (f64, f64), log: bool, target: usize) -> Axis {
-        let (major, minor, format) = if log {
+        let (target, bold, light, format) = if log {
             log_ticks(lo, hi, target)
         } else {
-            linear_ticks(lo, hi, target)
+            let (n, bold, format) = linear_ticks(lo, hi, target);
+            (n, bold, Vec::new(), format)
         };
         Axis {
             lo,
             hi,
             log,
-            major,
-            minor,
+            bold,
+            light,
+            target,
             format,
         }
+    }
+
+    /// The linear coordinate for plotters; its mesh asks it for the same ticks as
+    /// [`Axis::new`] did.
+    fn linear(&self) -> RangedCoordf64 {
+        (self.lo..self.hi).into()
+    }
+
+    /// The log coordinate for plotters, bound to this axis's ticks.
+    fn logarithmic(&self) -> WithKeyPoints<LogCoord<f64>> {
+        (self.lo..self.hi)
+            .log_scale()
+            .with_key_points(self.bold.clone())
+            .with_light_points(self.light.iter().copied())
     }
 
     fn forward(&self, v: f64) -> f64 {
         if self.log { v.log10() } else { v }
     }
 
-    fn backward(&self, t: f64) -> f64 {
-        if self.log { 10f64.powf(t) } else { t }
-    }
-
-    /// `v` as a fraction of the axis: 0 at `lo`, 1 at `hi`.
+    /// `v` as a fraction of the axis: 0 at `lo`, 1 at `hi` (in log10 space on a log axis, so
+    /// that clipping there keeps a line straight on the screen).
     fn normalize(&self, v: f64) -> f64 {
         let (a, b) = (self.forward(self.lo), self.forward(self.hi));
         (self.forward(v) - a) / (b - a)
@@ -355,7 +416,8 @@ impl Axis {
     /// The inverse of [`Axis::normalize`].
     fn denormalize(&self, t: f64) -> f64 {
         let (a, b) = (self.forward(self.lo), self.forward(self.hi));
-        self.backward(a + t * (b - a))
+        let v = a + t * (b - a);
+        if self.log { 10f64.powf(v) } else { v }
     }
 
     fn contains(&self, v: f64) -> bool {
@@ -364,52 +426,61 @@ impl Axis {
 
     fn label(&self, v: f64) -> String {
         match self.format {
-            TickFormat::Fixed(d) => format!("{v:.d$}"),
-            TickFormat::Sci(_) if v == 0.0 => "0".into(),
-            TickFormat::Sci(d) => format!("{v:.d$e}"),
-            TickFormat::Decades => {
-                let e = exponent(v);
-                if (-3..=4).contains(&e) {
-                    format!("{v:.*}", (-e).max(0) as usize)
+            TickFormat::Linear {
+                step,
+                sci,
+                decimals: d,
+            } => {
+                // Snapped to its multiple of the step (`+ 0.0` makes -0 plain 0).
+                let v = (v / step).round() * step + 0.0;
+                if !sci {
+                    format!("{v:.d$}")
+                } else if v == 0.0 {
+                    "0".into()
                 } else {
-                    format!("{v:.0e}")
+                    format!("{v:.d$e}")
                 }
             }
+            TickFormat::Pretty => pretty_print_float(v, true),
         }
     }
 }
 
-impl Ranged for Axis {
-    type FormatOption = NoDefaultFormatting;
-    type ValueType = f64;
-
-    fn map(&self, v: &f64, limit: (i32, i32)) -> i32 {
-        let p = f64::from(limit.0) + self.normalize(*v) * f64::from(limit.1 - limit.0);
-        if p.is_finite() {
-            p.round().clamp(-1e9, 1e9) as i32
-        } else {
-            limit.0
+/// Plotters' linear ticks for at most about `target` labels, the count asked for and their
+/// format: plotters keeps under the count by taking the coarser step, which can leave a
+/// single tick (0.5 on 0.05..0.95 for 3), so the count grows until there are two.
+fn linear_ticks(lo: f64, hi: f64, target: usize) -> (usize, Vec<f64>, TickFormat) {
+    let coord = RangedCoordf64::from(lo..hi);
+    let mut n = target;
+    loop {
+        let ticks = coord.key_points(n);
+        if ticks.len() >= 2 || n >= 4 * target {
+            let format = linear_format(&ticks, hi - lo);
+            return (n, ticks, format);
         }
-    }
-
-    fn key_points<H: KeyPointHint>(&self, hint: H) -> Vec<f64> {
-        if hint.max_num_points() == 0 {
-            return Vec::new();
-        }
-        match hint.weight() {
-            KeyPointWeight::Bold => self.major.clone(),
-            KeyPointWeight::Any => self.minor.clone(),
-        }
-    }
-
-    fn range(&self) -> Range<f64> {
-        self.lo..self.hi
+        n += 1;
     }
 }
 
-impl ValueFormatter<f64> for Axis {
-    fn format_ext(&self, v: &f64) -> String {
-        self.label(*v)
+/// The label format of linear ticks (plotters' steps are 1, 2 or 5 times a power of ten):
+/// as many decimals as the step needs, scientific beyond 1e5 or below 1e-3.
+fn linear_format(ticks: &[f64], span: f64) -> TickFormat {
+    let step = ticks
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|d| *d > 0.0)
+        .fold(span, f64::min);
+    let max_abs = ticks.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let sci = max_abs >= 1e5 || (max_abs > 0.0 && max_abs < 1e-3);
+    let decimals = if sci {
+        exponent(max_abs) - exponent(step)
+    } else {
+        -exponent(step)
+    };
+    TickFormat::Linear {
+        step,
+        sci,
+        decimals: decimals.clamp(0, 12) as usize,
     }
 }
 
@@ -419,94 +490,53 @@ fn exponent(v: f64) -> i32 {
     if e.is_finite() { e as i32 } else { 0 }
 }
 
-/// The integers `k` with `k * step` in `[lo, hi]` (at most 1000 of them, else none).
-fn multiples(lo: f64, hi: f64, step: f64) -> Range<i64> {
-    let k0 = (lo / step - 1e-9).ceil();
-    let k1 = (hi / step + 1e-9).floor();
-    if !(k0.is_finite() && k1.is_finite()) || k1 - k0 > 1000.0 || k0.abs() > 1e15 {
-        return 0..0;
-    }
-    k0 as i64..k1 as i64 + 1
-}
-
-/// Ticks at 1, 2 or 5 times a power of ten, about `target` of them, minor ticks between.
-fn linear_ticks(lo: f64, hi: f64, target: usize) -> (Vec<f64>, Vec<f64>, TickFormat) {
-    let span = hi - lo;
-    if !(span.is_finite() && span > 0.0) {
-        return (vec![lo, hi], Vec::new(), TickFormat::Sci(2));
-    }
-    let target = target.max(1) as f64;
-    let mag = 10f64.powi(exponent(span / target));
-    // The step whose tick count is nearest the target (the larger step on a tie).
-    let (mut step, mut miss) = (10.0 * mag, f64::INFINITY);
-    for m in [10.0, 5.0, 2.0, 1.0, 0.5] {
-        let d = (span / (m * mag) - target).abs();
-        if d < miss - 1e-9 {
-            (step, miss) = (m * mag, d);
-        }
-    }
-    let lead = (step / 10f64.powi(exponent(step))).round();
-    let ratio: i64 = if lead == 2.0 { 4 } else { 5 };
-    let minor_step = step / ratio as f64;
-    let major: Vec<f64> = multiples(lo, hi, step).map(|k| k as f64 * step).collect();
-    let minor = multiples(lo, hi, minor_step)
-        .filter(|k| k % ratio != 0)
-        .map(|k| k as f64 * minor_step)
-        .collect();
-    let max_abs = major.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let format = if max_abs >= 1e5 || (max_abs > 0.0 && max_abs < 1e-3) {
-        TickFormat::Sci((exponent(max_abs) - exponent(step)).clamp(0, 12) as usize)
-    } else {
-        TickFormat::Fixed((-exponent(step)).clamp(0, 12) as usize)
+/// The ticks of a log axis: plotters' `LogCoord` ticks (powers of ten, every k-th one on a
+/// long axis) when they are three or more. They start at the first power of ten inside the
+/// axis and step by whole decades, so an axis spanning less than about three decades gets
+/// two, one or none: then 1, 2 and 5 times the powers of ten when those are three or more
+/// (and not many more than asked), else plotters' two powers of ten, else plotters' linear
+/// ticks (nearly even on an axis that spans less than a decade).
+fn log_ticks(lo: f64, hi: f64, target: usize) -> (usize, Vec<f64>, Vec<f64>, TickFormat) {
+    // Rounding in plotters' ln() can drop a power of ten at an end of the axis (0.001 on
+    // 0.001..1): it places the ticks of a range wider by a negligible 1e-12.
+    let coord: LogCoord<f64> = (lo * (1.0 - 1e-12)..hi * (1.0 + 1e-12)).log_scale().into();
+    // Plotters can give a power of ten twice (as 10 times the decade below and as itself).
+    let ticks = |n: usize| {
+        let mut t = coord.key_points(n);
+        t.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * b.abs());
+        t
     };
-    (major, minor, format)
-}
-
-/// Log ticks: decades (every k-th when there are many), else 1-2-5 or 1..9 times a power of
-/// ten, else linear ticks.
-fn log_ticks(lo: f64, hi: f64, target: usize) -> (Vec<f64>, Vec<f64>, TickFormat) {
-    let inside = |v: f64| v >= lo * (1.0 - 1e-9) && v <= hi * (1.0 + 1e-9);
-    let d0 = lo.log10().floor() as i32;
-    let d1 = hi.log10().ceil() as i32;
-    let decades: Vec<i32> = (d0..=d1).filter(|&d| inside(10f64.powi(d))).collect();
+    // Ten times the labels lets plotters add 2..9 times each decade as light lines.
+    let decades = ticks(target);
     if decades.len() >= 3 {
-        let stride = decades.len().div_ceil(target.max(1)).max(1) as i32;
-        let (major, skipped): (Vec<i32>, Vec<i32>) =
-            decades.iter().partition(|d| d.rem_euclid(stride) == 0);
-        let pow = |ds: Vec<i32>| ds.into_iter().map(|d| 10f64.powi(d)).collect::<Vec<_>>();
-        let minor = if stride == 1 {
-            (d0..=d1)
-                .flat_map(|d| (2..=9).map(move |m| f64::from(m) * 10f64.powi(d)))
-                .filter(|&v| inside(v))
-                .collect()
-        } else {
-            pow(skipped)
-        };
-        if major.len() >= 2 {
-            return (pow(major), minor, TickFormat::Decades);
-        }
+        return (target, decades, ticks(10 * target), TickFormat::Pretty);
     }
-    let per_decade = |ms: &'static [i32]| {
+    let times = |ms: &[u8]| {
+        let (d0, d1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
         (d0..=d1)
-            .flat_map(move |d| ms.iter().map(move |&m| f64::from(m) * 10f64.powi(d)))
-            .filter(|&v| inside(v))
+            .flat_map(|d| ms.iter().map(move |&m| f64::from(m) * 10f64.powi(d)))
+            .filter(|v| (lo..=hi).contains(v))
             .collect::<Vec<_>>()
     };
-    let major = per_decade(&[1, 2, 5]);
-    if major.len() >= 3 {
-        return (major, per_decade(&[3, 4, 6, 7, 8, 9]), TickFormat::Decades);
+    let bold = times(&[1, 2, 5]);
+    if (3..=target + 2).contains(&bold.len()) {
+        let light = times(&[1, 2, 3, 4, 5, 6, 7, 8, 9]);
+        return (target, bold, light, TickFormat::Pretty);
     }
-    let major = per_decade(&[1, 2, 3, 4, 5, 6, 7, 8, 9]);
-    if major.len() >= 2 {
-        return (major, Vec::new(), TickFormat::Decades);
+    if decades.len() == 2 {
+        return (target, decades, ticks(10 * target), TickFormat::Pretty);
     }
-    linear_ticks(lo, hi, target)
+    let (n, bold, format) = linear_ticks(lo, hi, target);
+    let light = RangedCoordf64::from(lo..hi).key_points(LIGHT_LINES * n);
+    (n, bold, light, format)
 }
 
 /// Tolerance of the clipping and range tests, as a fraction of the axis.
 const CLIP_EPS: f64 = 1e-9;
 
 /// The polylines of a `Line` or `Step` series inside the plotting area, in data coordinates.
+/// Plotters does not clip lines to the plotting area: it moves points outside it onto the
+/// edge, which bends the line (plotters issues #429 and #622), so the lines are clipped here.
 fn polylines(s: &Series, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
     let mut out = Vec::new();
     for run in runs(s, x, y) {
@@ -528,7 +558,9 @@ fn polylines(s: &Series, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
     out
 }
 
-/// The maximal runs of consecutive plottable samples, normalized to the unit square.
+/// The maximal runs of consecutive plottable samples, normalized to the unit square: a
+/// non-finite sample, or a non-positive one on a log axis, breaks the line (plotters would
+/// map it to the start of the axis and draw the line there and back).
 fn runs(s: &Series, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
     let ok = |v: f64, a: &Axis| v.is_finite() && (!a.log || v > 0.0);
     let mut out = Vec::new();
@@ -546,7 +578,8 @@ fn runs(s: &Series, x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
     out
 }
 
-/// `(x0, y0), (x1, y0), (x1, y1), ...`: each value holds until the next sample.
+/// `(x0, y0), (x1, y0), (x1, y1), ...`: each value holds until the next sample (plotters has
+/// no staircase line series in 0.3).
 fn staircase(run: &[(f64, f64)]) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(2 * run.len());
     for (i, &p) in run.iter().enumerate() {
@@ -661,7 +694,7 @@ fn draw(fig: &Figure, layout: &Layout, svg: &mut String) -> Result<()> {
     let tick_font = TextStyle::from((FONT, TICK_SIZE).into_font());
     let mut widest = 0;
     for axis in &layout.y {
-        for &v in &axis.major {
+        for &v in &axis.bold {
             widest = widest.max(root.estimate_text_size(&axis.label(v), &tick_font)?.0);
         }
     }
@@ -678,40 +711,87 @@ fn draw(fig: &Figure, layout: &Layout, svg: &mut String) -> Result<()> {
         .collect();
     let areas = body.split_by_breakpoints::<i32, i32, &[i32], &[i32]>(&[], &breaks);
     let last = fig.panels.len() - 1;
-    for (i, ((panel, y_axis), area)) in fig.panels.iter().zip(&layout.y).zip(&areas).enumerate() {
-        let bottom = i == last;
+    for (i, ((panel, y), area)) in fig.panels.iter().zip(&layout.y).zip(&areas).enumerate() {
+        let p = PanelDraw {
+            fig,
+            panel,
+            x: &layout.x,
+            y,
+            bottom: i == last,
+            y_area,
+            tick_font: &tick_font,
+        };
+        // Plotters' linear and log coordinates are different types: one instance each.
+        match (layout.x.log, y.log) {
+            (false, false) => p.draw(area, layout.x.linear(), y.linear()),
+            (false, true) => p.draw(area, layout.x.linear(), y.logarithmic()),
+            (true, false) => p.draw(area, layout.x.logarithmic(), y.linear()),
+            (true, true) => p.draw(area, layout.x.logarithmic(), y.logarithmic()),
+        }?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// What drawing one panel needs besides its plotters coordinates.
+struct PanelDraw<'a> {
+    fig: &'a Figure,
+    panel: &'a Panel,
+    x: &'a Axis,
+    y: &'a Axis,
+    /// The bottom panel carries the x tick labels and the x label.
+    bottom: bool,
+    y_area: u32,
+    tick_font: &'a TextStyle<'a>,
+}
+
+impl PanelDraw<'_> {
+    /// Draws the panel in `area` over the coordinates `xc` and `yc` (those of `self.x` and
+    /// `self.y`).
+    fn draw<X, Y>(&self, area: &DrawingArea<SVGBackend<'_>, Shift>, xc: X, yc: Y) -> Result<()>
+    where
+        X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+        Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    {
+        let (x, y) = (self.x, self.y);
         let mut chart = ChartBuilder::on(area)
             .margin_top(8)
             .margin_left(8)
             .margin_right(24)
-            .x_label_area_size(if bottom { X_AXIS_HEIGHT } else { 0 })
-            .y_label_area_size(y_area)
-            .build_cartesian_2d(layout.x.clone(), y_axis.clone())?;
+            .x_label_area_size(if self.bottom { X_AXIS_HEIGHT } else { 0 })
+            .y_label_area_size(self.y_area)
+            .build_cartesian_2d(xc, yc)?;
+        let x_label = |v: &f64| x.label(*v);
+        let y_label = |v: &f64| y.label(*v);
         let mut mesh = chart.configure_mesh();
-        mesh.x_labels(layout.x.major.len().max(1))
-            .y_labels(y_axis.major.len().max(1))
-            .label_style(tick_font.clone())
+        mesh.x_labels(x.target)
+            .y_labels(y.target)
+            .max_light_lines(LIGHT_LINES)
+            .x_label_formatter(&x_label)
+            .y_label_formatter(&y_label)
+            .label_style(self.tick_font.clone())
             .axis_desc_style((FONT, DESC_SIZE))
             .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
             .bold_line_style(RGBColor(0xCC, 0xCC, 0xCC));
-        if bottom && !fig.x_label.is_empty() {
-            mesh.x_desc(fig.x_label.as_str());
+        if self.bottom && !self.fig.x_label.is_empty() {
+            mesh.x_desc(self.fig.x_label.as_str());
         }
-        if !panel.y_label.is_empty() {
-            mesh.y_desc(panel.y_label.as_str());
+        if !self.panel.y_label.is_empty() {
+            mesh.y_desc(self.panel.y_label.as_str());
         }
         mesh.draw()?;
         chart.plotting_area().draw(&Rectangle::new(
-            [(layout.x.lo, y_axis.hi), (layout.x.hi, y_axis.lo)],
+            [(x.lo, y.hi), (x.hi, y.lo)],
             BLACK.stroke_width(1),
         ))?;
 
-        let legend = panel.series.len() > 1 || panel.series.iter().any(|s| !s.label.is_empty());
-        for (j, s) in panel.series.iter().enumerate() {
+        let series = &self.panel.series;
+        let legend = series.len() > 1 || series.iter().any(|s| !s.label.is_empty());
+        for (j, s) in series.iter().enumerate() {
             let colour = PALETTE[j % PALETTE.len()];
             let anno = if s.style == Style::Points {
                 let anno = chart.draw_series(
-                    points(s, &layout.x, y_axis)
+                    points(s, x, y)
                         .into_iter()
                         .map(|p| Circle::new(p, MARKER_RADIUS, colour.filled())),
                 )?;
@@ -721,7 +801,7 @@ fn draw(fig: &Figure, layout: &Layout, svg: &mut String) -> Result<()> {
                 anno
             } else {
                 let anno = chart.draw_series(
-                    polylines(s, &layout.x, y_axis)
+                    polylines(s, x, y)
                         .into_iter()
                         .map(|line| PathElement::new(line, colour.stroke_width(LINE_WIDTH))),
                 )?;
@@ -743,14 +823,13 @@ fn draw(fig: &Figure, layout: &Layout, svg: &mut String) -> Result<()> {
             chart
                 .configure_series_labels()
                 .position(SeriesLabelPosition::UpperRight)
-                .label_font(tick_font.clone())
+                .label_font(self.tick_font.clone())
                 .background_style(WHITE.mix(0.85))
                 .border_style(RGBColor(0x88, 0x88, 0x88))
                 .draw()?;
         }
+        Ok(())
     }
-    root.present()?;
-    Ok(())
 }
 
 #[cfg(test)]
@@ -961,6 +1040,70 @@ mod tests {
         assert!(clip_polyline(&[(-1.0, 0.5), (-0.5, 2.0)]).is_empty());
     }
 
+    /// The frames plotters draws around the plotting areas (black rectangles), as
+    /// `[left, top, right, bottom]` in pixels, and the polylines in series colour `j`.
+    #[allow(clippy::type_complexity)]
+    fn frames_and_lines(svg: &str, j: usize) -> (Vec<[f64; 4]>, Vec<Vec<(f64, f64)>>) {
+        let doc = roxmltree::Document::parse(svg).unwrap();
+        let num = |n: &roxmltree::Node, a: &str| n.attribute(a).unwrap().parse::<f64>().unwrap();
+        let frames = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("rect") && n.attribute("stroke") == Some("#000000"))
+            .map(|n| {
+                let (x, y) = (num(&n, "x"), num(&n, "y"));
+                [x, y, x + num(&n, "width"), y + num(&n, "height")]
+            })
+            .collect();
+        let lines = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(&colour(j)))
+            .map(|n| {
+                n.attribute("points")
+                    .unwrap()
+                    .split_whitespace()
+                    .map(|p| {
+                        let (x, y) = p.split_once(',').unwrap();
+                        (x.parse().unwrap(), y.parse().unwrap())
+                    })
+                    .collect()
+            })
+            .collect();
+        (frames, lines)
+    }
+
+    /// A line that leaves the plotting area ends where it crosses the frame on the screen (not
+    /// where plotters would move its next vertex onto the edge), on linear and log axes.
+    #[test]
+    fn clipped_lines_end_on_the_frame() {
+        // y = x from 1 to 1000 under a y axis up to 10: it leaves through the top at x = 10.
+        let s = line("", vec![1.0, 1000.0], vec![1.0, 1000.0]);
+        for (log_x, log_y) in [(false, false), (true, false), (false, true), (true, true)] {
+            let p = Panel {
+                log_y,
+                y_range: Some((1.0, 10.0)),
+                ..panel("y", vec![s.clone()])
+            };
+            let mut fig = figure(vec![p]);
+            fig.log_x = log_x;
+            fig.x_range = Some((1.0, 1000.0));
+            let (frames, lines) = frames_and_lines(&draw_to_string(&fig), 0);
+            let ctx = format!("log x {log_x}, log y {log_y}: {frames:?} {lines:?}");
+            assert_eq!((frames.len(), lines.len()), (1, 1), "{ctx}");
+            let ([left, top, right, bottom], line) = (frames[0], &lines[0]);
+            // Straight on the screen: at 1/3 of the width when the y axis is log (y = 10 is
+            // a third of the way to 1000 in log10), else at 9/999.
+            let frac = if log_y { 1.0 / 3.0 } else { 9.0 / 999.0 };
+            let want = [(left, bottom), (left + frac * (right - left), top)];
+            assert_eq!(line.len(), 2, "{ctx}");
+            for (got, want) in line.iter().zip(want) {
+                assert!(
+                    (got.0 - want.0).abs() <= 1.5 && (got.1 - want.1).abs() <= 1.5,
+                    "{ctx}"
+                );
+            }
+        }
+    }
+
     /// A constant series still gets a range of non-zero width around its value.
     #[test]
     fn constant_series_gets_a_visible_range() {
@@ -978,26 +1121,119 @@ mod tests {
         assert_eq!(series_polylines(&svg, 0), vec![2]);
     }
 
-    /// Tick labels are round numbers with just the decimals the step needs.
+    /// The labels of an axis's ticks.
+    fn labels(range: (f64, f64), log: bool, target: usize) -> Vec<String> {
+        let a = Axis::new(range, log, target);
+        a.bold.iter().map(|&v| a.label(v)).collect()
+    }
+
+    /// On every axis, plotters' ticks lie inside the range, ascending, at least two and about
+    /// as many as asked; their labels are distinct, short and round; log ticks are powers of
+    /// ten when the axis spans three decades or more, else 1, 2 or 5 times a power of ten (or
+    /// round linear values when no power of ten is near).
     #[test]
-    fn tick_labels() {
-        let labels = |range, log, target| {
-            let a = Axis::new(range, log, target);
-            a.major.iter().map(|&v| a.label(v)).collect::<Vec<_>>()
-        };
-        let want = ["0.0", "0.2", "0.4", "0.6", "0.8", "1.0"];
-        assert_eq!(labels((-0.05, 1.05), false, 5), want);
-        let want = ["0", "1e-4", "2e-4", "3e-4", "4e-4"];
-        assert_eq!(labels((0.0, 4e-4), false, 4), want);
-        assert_eq!(labels((1e-6, 1e2), true, 4), ["1e-6", "0.001", "1"]);
-        assert_eq!(labels((0.95e-4, 3.2e-4), true, 4), ["1e-4", "2e-4", "3e-4"]);
-        assert_eq!(labels((0.9, 11.0), true, 4), ["1", "2", "5", "10"]);
+    fn ticks_lie_inside_and_read_well() {
+        let mut cases = vec![
+            ((-0.05, 1.05), false),
+            ((0.0, 4e-4), false),
+            ((-2500.0, 12000.0), false),
+            ((0.05, 0.95), false),
+            ((-1.5e7, 3.0e7), false),
+            ((0.24, 0.31), false),
+            ((1e-6, 1e2), true),
+            ((0.95e-4, 3.2e-4), true),
+            ((0.9, 11.0), true),
+            ((0.03, 0.08), true),
+            ((0.11, 9.9), true),
+            ((0.5, 60.0), true),
+            ((2e-3, 3e5), true),
+            ((1e-30, 1e30), true),
+        ];
+        // Ranges the auto range makes of data from 1e-12 to 1e12 wide, at several offsets.
+        for e in -12..=12 {
+            let w = 10f64.powi(e);
+            for off in [0.0, -0.3, 7.0, -1234.5] {
+                let lo = off * w;
+                cases.push((auto_range(lo, lo + w * 1.7, false).unwrap(), false));
+            }
+            cases.push((auto_range(w, w * 3.3, true).unwrap(), true));
+            cases.push((auto_range(w, w * 1e3, true).unwrap(), true));
+        }
+        for ((lo, hi), log) in cases {
+            for target in [3, 4, 8, 10] {
+                let a = Axis::new((lo, hi), log, target);
+                let ctx = format!("{lo}..{hi} log {log} target {target}: {:?}", a.bold);
+                let t = &a.bold;
+                assert!(t.len() >= 2 && t.len() <= target + 2, "{ctx}");
+                assert!(t.windows(2).all(|w| w[0] < w[1]), "{ctx}");
+                let slack = 1e-9 * (hi - lo);
+                assert!(
+                    t.iter().all(|&v| v >= lo - slack && v <= hi + slack),
+                    "{ctx}"
+                );
+                let l = labels((lo, hi), log, target);
+                for (i, s) in l.iter().enumerate() {
+                    assert!(s.len() <= 10, "{ctx}: long label {s:?}");
+                    assert!(!l[..i].contains(s), "{ctx}: repeated label {s:?}");
+                    // The label reads back as the tick, to its rounding.
+                    let v: f64 = s.parse().unwrap();
+                    let tol = if log { 1e-6 * t[i] } else { 1e-6 * (hi - lo) };
+                    assert!((v - t[i]).abs() <= tol, "{ctx}: {s:?} for {}", t[i]);
+                }
+                if log {
+                    let decades = (hi / lo).log10();
+                    let mantissa = |v: f64| v / 10f64.powi(exponent(v));
+                    let round = |m: f64| (m - m.round()).abs() < 1e-9;
+                    if decades >= 3.0 {
+                        assert!(t.iter().all(|&v| (mantissa(v) - 1.0).abs() < 1e-9), "{ctx}");
+                    } else if t.iter().all(|&v| round(mantissa(v))) {
+                        // 1 to 9 times a power of ten.
+                    } else {
+                        // Linear ticks: one step between all of them.
+                        let step = t[1] - t[0];
+                        assert!(
+                            t.windows(2)
+                                .all(|w| (w[1] - w[0] - step).abs() < 1e-9 * step)
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// Examples of the labels: decimals the step needs, scientific notation for tiny and huge
+    /// values, plotters' plain-or-scientific powers of ten on log axes.
+    #[test]
+    fn tick_label_examples() {
         assert_eq!(
-            labels((-2500.0, 12000.0), false, 6),
+            labels((-0.05, 1.05), false, 6),
+            ["0.0", "0.2", "0.4", "0.6", "0.8", "1.0"]
+        );
+        assert_eq!(
+            labels((0.0, 4e-4), false, 5),
+            ["0", "1e-4", "2e-4", "3e-4", "4e-4"]
+        );
+        assert_eq!(labels((0.05, 0.95), false, 5), ["0.2", "0.4", "0.6", "0.8"]);
+        assert_eq!(
+            labels((-2500.0, 12000.0), false, 8),
             [
                 "-2000", "0", "2000", "4000", "6000", "8000", "10000", "12000"
             ]
         );
+        assert_eq!(labels((-1.5e7, 3.0e7), false, 4), ["0", "2e7"]);
+        assert_eq!(labels((1e-3, 1.5), true, 8), ["0.001", "0.01", "0.1", "1"]);
+        assert_eq!(
+            labels((1e-6, 1e2), true, 4),
+            ["1e-6", "1e-4", "0.01", "1", "100"]
+        );
+        assert_eq!(labels((0.95e-4, 3.2e-4), true, 4), ["1e-4", "2e-4", "3e-4"]);
+        assert_eq!(labels((0.9, 11.0), true, 4), ["1", "2", "5", "10"]);
+        assert_eq!(labels((0.5, 60.0), true, 4), ["1", "10"]);
+        assert_eq!(
+            labels((0.5, 60.0), true, 6),
+            ["0.5", "1", "2", "5", "10", "20", "50"]
+        );
+        assert_eq!(labels((0.03, 0.08), true, 4), ["0.04", "0.06", "0.08"]);
     }
 
     /// Each invalid input gives an error naming the figure and the problem.
