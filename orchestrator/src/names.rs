@@ -153,10 +153,10 @@ mod tests {
             (r.instance.as_str(), r.base.as_str(), r.elements),
             ("plant", "q", Elements::Range(1, 7))
         );
-        let r = VarRef::parse(" controller.switch.init ").unwrap();
+        let r = VarRef::parse(" controller.mode.init ").unwrap();
         assert_eq!(
             (r.instance.as_str(), r.base.as_str(), r.elements),
-            ("controller", "switch.init", Elements::Whole)
+            ("controller", "mode.init", Elements::Whole)
         );
         let r = VarRef::parse("c.K_env[3]").unwrap();
         assert_eq!(r.elements, Elements::One(3));
