@@ -33,7 +33,7 @@ TOL = 1e-12
 def cosim_binary() -> Path:
     path = target_dir() / "debug" / "cosim"
     if not path.exists():
-        pytest.fail(f"{path} is missing: build it with `cargo build -p orchestrator` "
+        pytest.fail(f"{path} is missing: build it with `cargo build -p cosim` "
                     "(`cargo test --workspace`, run by `cargo xtask test`, builds it)")
     return path
 

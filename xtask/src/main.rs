@@ -78,7 +78,7 @@ pub fn target_dir() -> PathBuf {
 pub fn build_cosim(venv: &python::Venv) -> Result<PathBuf> {
     fmu::build_all(venv, false)?;
     let mut build = cargo();
-    build.args(["build", "--release", "-p", "orchestrator"]);
+    build.args(["build", "--release", "-p", "cosim"]);
     fmu::bindgen_env(&mut build, venv);
     run_checked(&mut build).context("building cosim")?;
     Ok(target_dir().join("release/cosim"))
