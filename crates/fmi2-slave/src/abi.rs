@@ -1,37 +1,30 @@
 //! The bodies of the exported C functions, generic over the model. The `export_fmu!` macro
 //! defines the `#[no_mangle]` symbols and forwards here.
 //!
-//! Every entry point: checks the instance pointer (NULL or not a live instance: `fmi2Error`),
-//! checks the state against [`Function::allowed`] (else: log, `fmi2Error`), runs the body
-//! inside `catch_unwind` (a panic becomes `fmi2Fatal` with a message and the instance enters
-//! `Fatal`; nothing unwinds into the caller), logs an `Err` and enters `Error`.
+//! This layer only translates between C and [`Instance`]: every entry point checks the
+//! instance pointer (NULL or not a live instance: `fmi2Error`, nothing to log to), converts
+//! pointers and lengths into slices and strings, and calls the [`Instance`] method of the
+//! function, which runs the state check, the function's checks, the logging and the panic
+//! guard (see [`crate::instance`]). An argument that cannot be converted (a NULL array, a
+//! NULL `FMUstate`) goes through [`Instance::reject`]: the same state check first, then an
+//! `fmi2Error` like any other. Everything runs inside `catch_unwind` as well, so nothing
+//! unwinds into the caller even if the layer itself panicked (`fmi2Fatal`).
 
 #![allow(clippy::missing_safety_doc)]
 
-use std::any::Any;
 use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use crate::ffi::*;
 use crate::fmu_state::Snapshot;
-use crate::instance::{INSTANCE_MAGIC, Instance};
+use crate::instance::{CallResult, INSTANCE_MAGIC, Instance};
 use crate::logging::Logger;
 use crate::model::Model;
-use crate::state::{Function, State};
+use crate::state::Function;
 
 const ERROR: fmi2Status = Status::Error as fmi2Status;
 const FATAL: fmi2Status = Status::Fatal as fmi2Status;
-
-fn panic_message(payload: &(dyn Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "(no message)".to_string()
-    }
-}
 
 /// The live instance behind `c`, if it is one.
 unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
@@ -45,66 +38,33 @@ unsafe fn instance<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>
     (inst.magic == INSTANCE_MAGIC).then_some(inst)
 }
 
-/// Runs `body` for `f` on the instance `c` with the state check, logging and panic guard.
-unsafe fn call<M: Model>(
-    c: fmi2Component,
-    f: Function,
-    body: impl FnOnce(&mut Instance<M>) -> Result<Status, String>,
-) -> fmi2Status {
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        let Some(inst) = (unsafe { instance::<M>(c) }) else {
-            return ERROR;
-        };
-        if !f.supported() {
-            return fail(
-                inst,
-                format!(
-                    "{}: not supported by this FMU (FMI 2.0 Co-Simulation only; see the capability flags in modelDescription.xml)",
-                    f.name()
-                ),
-            );
-        }
-        if !f.allowed().contains(inst.state) {
-            return fail(
-                inst,
-                format!(
-                    "{}: illegal call sequence: not allowed in state {}",
-                    f.name(),
-                    inst.state.name()
-                ),
-            );
-        }
-        inst.logger
-            .debug(|| format!("{} in state {}", f.name(), inst.state.name()));
-        match body(inst) {
-            Ok(status) => status as fmi2Status,
-            Err(msg) => fail(inst, msg),
-        }
-    }));
-    match result {
-        Ok(status) => status,
-        Err(payload) => {
-            let msg = format!(
-                "{}: panic in the model: {}",
-                f.name(),
-                panic_message(payload.as_ref())
-            );
-            if let Some(inst) = unsafe { instance::<M>(c) } {
-                inst.state = State::Fatal;
-                let _ = catch_unwind(AssertUnwindSafe(|| inst.logger.log(Status::Fatal, &msg)));
-            }
-            FATAL
-        }
+/// The C status of a call.
+#[inline]
+fn code(r: CallResult) -> fmi2Status {
+    match r {
+        Ok(status) => status as fmi2Status,
+        Err(e) => e.status as fmi2Status,
     }
 }
 
-/// Logs `msg` as an error and enters `Error` (unless already `Fatal`).
-fn fail<M: Model>(inst: &mut Instance<M>, msg: String) -> fmi2Status {
-    inst.logger.log(Status::Error, &msg);
-    if inst.state != State::Fatal {
-        inst.state = State::Error;
-    }
-    ERROR
+/// Runs `body` on the instance `c` (as function `f`) inside `catch_unwind`.
+#[inline]
+unsafe fn with<M: Model>(
+    c: fmi2Component,
+    f: Function,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> fmi2Status {
+    let result = catch_unwind(AssertUnwindSafe(|| match unsafe { instance::<M>(c) } {
+        Some(inst) => code(body(inst)),
+        None => ERROR,
+    }));
+    result.unwrap_or_else(|_| {
+        // A panic outside the model (which `Instance::call` catches): the layer's own.
+        if let Some(inst) = unsafe { instance::<M>(c) } {
+            inst.fatal(f, format!("{}: panic in the FMI layer", f.name()));
+        }
+        FATAL
+    })
 }
 
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
@@ -136,16 +96,6 @@ unsafe fn string<'a>(p: fmi2String) -> Option<&'a str> {
         // SAFETY: FMI strings are NUL-terminated.
         unsafe { CStr::from_ptr(p) }.to_str().ok()
     }
-}
-
-fn ctx(f: Function, r: Result<Status, String>) -> Result<Status, String> {
-    r.map_err(|e| {
-        if e.starts_with("fmi2") {
-            e
-        } else {
-            format!("{}: {e}", f.name())
-        }
-    })
 }
 
 pub fn get_types_platform() -> *const c_char {
@@ -217,31 +167,14 @@ pub unsafe fn instantiate<M: Model>(
             if name.is_empty() { "?" } else { name },
             logging_on != 0,
         );
-        let fail = |msg: String| {
-            logger.log(Status::Error, &format!("fmi2Instantiate: {msg}"));
-            std::ptr::null_mut()
-        };
-        if name.trim().is_empty() {
-            return fail("instanceName must be a non-empty string".into());
-        }
         if fmu_type != FMI2_CO_SIMULATION {
-            return fail(format!(
-                "fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"
-            ));
-        }
-        let own_guid = match own_guid {
-            Ok(g) => g.clone(),
-            Err(e) => return fail(format!("invalid variable table: {e}")),
-        };
-        let table = M::variables();
-        match unsafe { string(guid) } {
-            Some(g) if g == own_guid => {}
-            Some(g) => {
-                return fail(format!(
-                    "fmuGUID {g} does not match this FMU's GUID {own_guid}: the modelDescription.xml belongs to another build"
-                ));
-            }
-            None => return fail("fmuGUID is NULL".into()),
+            logger.log(
+                Status::Error,
+                &format!(
+                    "fmi2Instantiate: fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"
+                ),
+            );
+            return std::ptr::null_mut();
         }
         let resources = match unsafe { string(resource_location) } {
             None => {
@@ -256,19 +189,10 @@ pub unsafe fn instantiate<M: Model>(
                 }
             },
         };
-        match Instance::<M>::new(logger, own_guid, table, resources) {
-            Ok(inst) => {
-                inst.logger.debug(|| {
-                    format!("fmi2Instantiate: {} instance `{name}`", M::MODEL_IDENTIFIER)
-                });
-                Box::into_raw(Box::new(inst)) as fmi2Component
-            }
-            Err(msg) => {
-                // The logger moved into the failed constructor; log through a fresh copy.
-                Logger::new(callbacks, name, true)
-                    .log(Status::Error, &format!("fmi2Instantiate: {msg}"));
-                std::ptr::null_mut()
-            }
+        let guid = unsafe { string(guid) };
+        match Instance::<M>::instantiate_with(own_guid, name, guid, resources, logger) {
+            Ok(inst) => Box::into_raw(Box::new(inst)) as fmi2Component,
+            Err(_) => std::ptr::null_mut(), // logged
         }
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -294,15 +218,21 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
+    let f = Function::SetDebugLogging;
     unsafe {
-        call::<M>(c, Function::SetDebugLogging, |inst| {
-            let cats = slice(categories, n, "categories[]")?;
+        with::<M>(c, f, |inst| {
+            let cats = match slice(categories, n, "categories[]") {
+                Ok(cats) => cats,
+                Err(e) => return inst.reject(f, e),
+            };
             let mut names = Vec::with_capacity(n);
             for &p in cats {
-                names.push(string(p).ok_or("a category is NULL or not UTF-8")?);
+                match string(p) {
+                    Some(name) => names.push(name),
+                    None => return inst.reject(f, "a category is NULL or not UTF-8".into()),
+                }
             }
-            inst.logger.set_debug_logging(on != 0, &names)?;
-            Ok(Status::Ok)
+            inst.set_debug_logging(on != 0, &names)
         })
     }
 }
@@ -316,7 +246,7 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_time: f64,
 ) -> fmi2Status {
     unsafe {
-        call::<M>(c, Function::SetupExperiment, |inst| {
+        with::<M>(c, Function::SetupExperiment, |inst| {
             inst.setup_experiment(
                 (tolerance_defined != 0).then_some(tolerance),
                 start_time,
@@ -328,7 +258,7 @@ pub unsafe fn setup_experiment<M: Model>(
 
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        call::<M>(c, Function::EnterInitializationMode, |i| {
+        with::<M>(c, Function::EnterInitializationMode, |i| {
             i.enter_initialization_mode()
         })
     }
@@ -336,22 +266,22 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        call::<M>(c, Function::ExitInitializationMode, |i| {
+        with::<M>(c, Function::ExitInitializationMode, |i| {
             i.exit_initialization_mode()
         })
     }
 }
 
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { call::<M>(c, Function::Terminate, |i| i.terminate()) }
+    unsafe { with::<M>(c, Function::Terminate, |i| i.terminate()) }
 }
 
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { call::<M>(c, Function::Reset, |i| i.reset()) }
+    unsafe { with::<M>(c, Function::Reset, |i| i.reset()) }
 }
 
 macro_rules! getter {
-    ($fn:ident, $method:ident, $f:expr, $t:ty) => {
+    ($fn:ident, $f:expr, $t:ty) => {
         pub unsafe fn $fn<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
@@ -359,21 +289,22 @@ macro_rules! getter {
             value: *mut $t,
         ) -> fmi2Status {
             unsafe {
-                call::<M>(c, $f, |inst| {
-                    let vrs = slice(vr, n, "vr[]")?;
-                    let out = slice_mut(value, n, "value[]")?;
-                    ctx($f, inst.$method(vrs, out))
+                with::<M>(c, $f, |inst| {
+                    match (slice(vr, n, "vr[]"), slice_mut(value, n, "value[]")) {
+                        (Ok(vrs), Ok(out)) => inst.$fn(vrs, out),
+                        (Err(e), _) | (_, Err(e)) => inst.reject($f, e),
+                    }
                 })
             }
         }
     };
 }
-getter!(get_real, get_real, Function::GetReal, f64);
-getter!(get_integer, get_integer, Function::GetInteger, fmi2Integer);
-getter!(get_boolean, get_boolean, Function::GetBoolean, fmi2Boolean);
+getter!(get_real, Function::GetReal, f64);
+getter!(get_integer, Function::GetInteger, fmi2Integer);
+getter!(get_boolean, Function::GetBoolean, fmi2Boolean);
 
 macro_rules! setter {
-    ($fn:ident, $method:ident, $f:expr, $t:ty) => {
+    ($fn:ident, $f:expr, $t:ty) => {
         pub unsafe fn $fn<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
@@ -381,18 +312,19 @@ macro_rules! setter {
             value: *const $t,
         ) -> fmi2Status {
             unsafe {
-                call::<M>(c, $f, |inst| {
-                    let vrs = slice(vr, n, "vr[]")?;
-                    let values = slice(value, n, "value[]")?;
-                    ctx($f, inst.$method(vrs, values))
+                with::<M>(c, $f, |inst| {
+                    match (slice(vr, n, "vr[]"), slice(value, n, "value[]")) {
+                        (Ok(vrs), Ok(values)) => inst.$fn(vrs, values),
+                        (Err(e), _) | (_, Err(e)) => inst.reject($f, e),
+                    }
                 })
             }
         }
     };
 }
-setter!(set_real, set_real, Function::SetReal, f64);
-setter!(set_integer, set_integer, Function::SetInteger, fmi2Integer);
-setter!(set_boolean, set_boolean, Function::SetBoolean, fmi2Boolean);
+setter!(set_real, Function::SetReal, f64);
+setter!(set_integer, Function::SetInteger, fmi2Integer);
+setter!(set_boolean, Function::SetBoolean, fmi2Boolean);
 
 pub unsafe fn get_string<M: Model>(
     c: fmi2Component,
@@ -400,12 +332,14 @@ pub unsafe fn get_string<M: Model>(
     n: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
+    let f = Function::GetString;
     unsafe {
-        call::<M>(c, Function::GetString, |inst| {
-            let vrs = slice(vr, n, "vr[]")?;
-            let out = slice_mut(value, n, "value[]")?;
-            let strings = inst.get_string(vrs)?;
-            for (o, s) in out.iter_mut().zip(strings) {
+        with::<M>(c, f, |inst| {
+            let (vrs, out) = match (slice(vr, n, "vr[]"), slice_mut(value, n, "value[]")) {
+                (Ok(vrs), Ok(out)) => (vrs, out),
+                (Err(e), _) | (_, Err(e)) => return inst.reject(f, e),
+            };
+            for (o, s) in out.iter_mut().zip(inst.get_string(vrs)?) {
                 *o = s.as_ptr();
             }
             Ok(Status::Ok)
@@ -419,14 +353,13 @@ pub unsafe fn set_string<M: Model>(
     n: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
+    let f = Function::SetString;
     unsafe {
-        call::<M>(c, Function::SetString, |inst| {
-            let vrs = slice(vr, n, "vr[]")?;
-            let values: Vec<Option<&str>> = slice(value, n, "value[]")?
-                .iter()
-                .map(|&p| string(p))
-                .collect();
-            inst.set_string(vrs, &values)
+        with::<M>(c, f, |inst| {
+            match (slice(vr, n, "vr[]"), slice(value, n, "value[]")) {
+                (Ok(vrs), Ok(values)) => inst.set_string_by(vrs, n, |k| string(values[k])),
+                (Err(e), _) | (_, Err(e)) => inst.reject(f, e),
+            }
         })
     }
 }
@@ -449,48 +382,63 @@ unsafe fn snapshot<'a, M: Model>(
     }
 }
 
+// The FMU-state functions work on the C handles themselves; their bodies run inside
+// `Instance::call` (the state check, logging and error state of every other function).
+
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let f = Function::GetFMUstate;
     unsafe {
-        call::<M>(c, Function::GetFMUstate, |inst| {
-            if state.is_null() {
-                return Err("fmi2GetFMUstate: argument FMUstate is NULL".into());
-            }
-            let fresh = Snapshot::capture(inst);
-            if (*state).is_null() {
-                *state = Box::into_raw(Box::new(fresh)) as fmi2FMUstate;
-            } else {
-                // Section 2.1.8: a non-NULL *FMUstate is a previous state to reuse.
-                *snapshot::<M>(inst, *state).map_err(|e| format!("fmi2GetFMUstate: {e}"))? = fresh;
-            }
-            Ok(Status::Ok)
+        with::<M>(c, f, |inst| {
+            inst.call(f, |inst| {
+                if state.is_null() {
+                    return Err("fmi2GetFMUstate: argument FMUstate is NULL".into());
+                }
+                let fresh = Snapshot::capture(inst);
+                if (*state).is_null() {
+                    *state = Box::into_raw(Box::new(fresh)) as fmi2FMUstate;
+                } else {
+                    // Section 2.1.8: a non-NULL *FMUstate is a previous state to reuse.
+                    *snapshot::<M>(inst, *state).map_err(|e| format!("fmi2GetFMUstate: {e}"))? =
+                        fresh;
+                }
+                Ok(Status::Ok)
+            })
         })
     }
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    let f = Function::SetFMUstate;
     unsafe {
-        call::<M>(c, Function::SetFMUstate, |inst| {
-            let snap = snapshot::<M>(inst, state).map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
-            snap.restore(inst);
-            Ok(Status::Ok)
+        with::<M>(c, f, |inst| {
+            inst.call(f, |inst| {
+                let snap =
+                    snapshot::<M>(inst, state).map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
+                snap.restore(inst);
+                Ok(Status::Ok)
+            })
         })
     }
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let f = Function::FreeFMUstate;
     unsafe {
-        call::<M>(c, Function::FreeFMUstate, |inst| {
-            if state.is_null() {
-                return Err("fmi2FreeFMUstate: argument FMUstate is NULL".into());
-            }
-            if (*state).is_null() {
-                return Ok(Status::Ok);
-            }
-            let snap = snapshot::<M>(inst, *state).map_err(|e| format!("fmi2FreeFMUstate: {e}"))?;
-            snap.invalidate();
-            drop(Box::from_raw(*state as *mut Snapshot<M>));
-            *state = std::ptr::null_mut();
-            Ok(Status::Ok)
+        with::<M>(c, f, |inst| {
+            inst.call(f, |inst| {
+                if state.is_null() {
+                    return Err("fmi2FreeFMUstate: argument FMUstate is NULL".into());
+                }
+                if (*state).is_null() {
+                    return Ok(Status::Ok);
+                }
+                let snap =
+                    snapshot::<M>(inst, *state).map_err(|e| format!("fmi2FreeFMUstate: {e}"))?;
+                snap.invalidate();
+                drop(Box::from_raw(*state as *mut Snapshot<M>));
+                *state = std::ptr::null_mut();
+                Ok(Status::Ok)
+            })
         })
     }
 }
@@ -500,18 +448,21 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
+    let f = Function::SerializedFMUstateSize;
     unsafe {
-        call::<M>(c, Function::SerializedFMUstateSize, |inst| {
-            if size.is_null() {
-                return Err("fmi2SerializedFMUstateSize: argument size is NULL".into());
-            }
-            let snap = snapshot::<M>(inst, state)
-                .map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
-            *size = snap
-                .bytes(&inst.guid)
-                .map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?
-                .len();
-            Ok(Status::Ok)
+        with::<M>(c, f, |inst| {
+            inst.call(f, |inst| {
+                if size.is_null() {
+                    return Err("fmi2SerializedFMUstateSize: argument size is NULL".into());
+                }
+                let snap = snapshot::<M>(inst, state)
+                    .map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?;
+                *size = snap
+                    .bytes(&inst.guid)
+                    .map_err(|e| format!("fmi2SerializedFMUstateSize: {e}"))?
+                    .len();
+                Ok(Status::Ok)
+            })
         })
     }
 }
@@ -522,22 +473,25 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     out: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
+    let f = Function::SerializeFMUstate;
     unsafe {
-        call::<M>(c, Function::SerializeFMUstate, |inst| {
-            let snap =
-                snapshot::<M>(inst, state).map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
-            let bytes = snap
-                .bytes(&inst.guid)
-                .map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
-            if size != bytes.len() {
-                return Err(format!(
-                    "fmi2SerializeFMUstate: size = {size}, but the state has {} bytes (fmi2SerializedFMUstateSize)",
-                    bytes.len()
-                ));
-            }
-            let out = slice_mut(out as *mut u8, size, "serializedState[]")?;
-            out.copy_from_slice(bytes);
-            Ok(Status::Ok)
+        with::<M>(c, f, |inst| {
+            inst.call(f, |inst| {
+                let snap = snapshot::<M>(inst, state)
+                    .map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
+                let bytes = snap
+                    .bytes(&inst.guid)
+                    .map_err(|e| format!("fmi2SerializeFMUstate: {e}"))?;
+                if size != bytes.len() {
+                    return Err(format!(
+                        "fmi2SerializeFMUstate: size = {size}, but the state has {} bytes (fmi2SerializedFMUstateSize)",
+                        bytes.len()
+                    ));
+                }
+                let out = slice_mut(out as *mut u8, size, "serializedState[]")?;
+                out.copy_from_slice(bytes);
+                Ok(Status::Ok)
+            })
         })
     }
 }
@@ -548,29 +502,31 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    let f = Function::DeSerializeFMUstate;
     unsafe {
-        call::<M>(c, Function::DeSerializeFMUstate, |inst| {
-            if state.is_null() {
-                return Err("fmi2DeSerializeFMUstate: argument FMUstate is NULL".into());
-            }
-            let bytes = slice(bytes as *const u8, size, "serializedState[]")?;
-            let fresh = Snapshot::<M>::from_bytes(bytes, &inst.guid)
-                .map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
-            if (*state).is_null() {
-                *state = Box::into_raw(Box::new(fresh)) as fmi2FMUstate;
-            } else {
-                *snapshot::<M>(inst, *state)
-                    .map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))? = fresh;
-            }
-            Ok(Status::Ok)
+        with::<M>(c, f, |inst| {
+            inst.call(f, |inst| {
+                if state.is_null() {
+                    return Err("fmi2DeSerializeFMUstate: argument FMUstate is NULL".into());
+                }
+                let bytes = slice(bytes as *const u8, size, "serializedState[]")?;
+                let fresh = Snapshot::<M>::from_bytes(bytes, &inst.guid)
+                    .map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
+                if (*state).is_null() {
+                    *state = Box::into_raw(Box::new(fresh)) as fmi2FMUstate;
+                } else {
+                    *snapshot::<M>(inst, *state)
+                        .map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))? = fresh;
+                }
+                Ok(Status::Ok)
+            })
         })
     }
 }
 
 /// Every function the FMU does not support: logs and returns `fmi2Error`.
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, f: Function) -> fmi2Status {
-    debug_assert!(!f.supported());
-    unsafe { call::<M>(c, f, |_| Ok(Status::Error)) }
+    unsafe { with::<M>(c, f, |inst| inst.unsupported(f)) }
 }
 
 pub unsafe fn do_step<M: Model>(
@@ -579,12 +535,12 @@ pub unsafe fn do_step<M: Model>(
     h: f64,
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
-    unsafe { call::<M>(c, Function::DoStep, |inst| inst.do_step(t, h)) }
+    unsafe { with::<M>(c, Function::DoStep, |inst| inst.do_step(t, h)) }
 }
 
 /// `fmi2CancelStep`: only allowed in `StepInProgress`, which is never entered.
 pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { call::<M>(c, Function::CancelStep, |_| Ok(Status::Ok)) }
+    unsafe { with::<M>(c, Function::CancelStep, |inst| inst.cancel_step()) }
 }
 
 fn kind_name(kind: fmi2StatusKind) -> String {
@@ -599,13 +555,13 @@ fn kind_name(kind: fmi2StatusKind) -> String {
 
 /// A status kind the typed function does not answer: `fmi2Discard` (section 4.2.3).
 fn no_such_status<M: Model>(
-    inst: &Instance<M>,
+    inst: &mut Instance<M>,
     f: Function,
     kind: fmi2StatusKind,
-) -> Result<Status, String> {
-    inst.logger.log(
-        Status::Discard,
-        &format!(
+) -> CallResult {
+    inst.status_unavailable(
+        f,
+        format!(
             "{}: {} is not available from this function{}",
             f.name(),
             kind_name(kind),
@@ -615,13 +571,23 @@ fn no_such_status<M: Model>(
                 ""
             }
         ),
-    );
-    Ok(Status::Discard)
+    )
 }
 
-unsafe fn out<'a, T>(p: *mut T, f: Function) -> Result<&'a mut T, String> {
+/// Answers the status inquiry `f` with `answer` written to `value` (NULL: `fmi2Error`).
+fn answer<M: Model, T>(
+    inst: &mut Instance<M>,
+    f: Function,
+    value: *mut T,
+    answer: impl FnOnce(&mut Instance<M>) -> CallResult<T>,
+) -> CallResult {
+    if value.is_null() {
+        return inst.reject(f, format!("{}: argument value is NULL", f.name()));
+    }
+    let v = answer(inst)?;
     // SAFETY: checked for NULL; the environment passes a writable location.
-    unsafe { p.as_mut() }.ok_or_else(|| format!("{}: argument value is NULL", f.name()))
+    unsafe { *value = v };
+    Ok(Status::Ok)
 }
 
 /// `fmi2GetStatus(fmi2DoStepStatus)`: the status of the last (synchronous) `fmi2DoStep`.
@@ -632,11 +598,10 @@ pub unsafe fn get_status<M: Model>(
 ) -> fmi2Status {
     let f = Function::GetStatus;
     unsafe {
-        call::<M>(c, f, |inst| match kind {
-            FMI2_DO_STEP_STATUS => {
-                *out(value, f)? = inst.last_step as fmi2Status;
-                Ok(Status::Ok)
-            }
+        with::<M>(c, f, |inst| match kind {
+            FMI2_DO_STEP_STATUS => answer(inst, f, value, |i| {
+                i.do_step_status().map(|s| s as fmi2Status)
+            }),
             k => no_such_status(inst, f, k),
         })
     }
@@ -650,11 +615,8 @@ pub unsafe fn get_real_status<M: Model>(
 ) -> fmi2Status {
     let f = Function::GetRealStatus;
     unsafe {
-        call::<M>(c, f, |inst| match kind {
-            FMI2_LAST_SUCCESSFUL_TIME => {
-                *out(value, f)? = inst.time;
-                Ok(Status::Ok)
-            }
+        with::<M>(c, f, |inst| match kind {
+            FMI2_LAST_SUCCESSFUL_TIME => answer(inst, f, value, |i| i.last_successful_time()),
             k => no_such_status(inst, f, k),
         })
     }
@@ -665,11 +627,8 @@ pub unsafe fn get_integer_status<M: Model>(
     kind: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsafe {
-        call::<M>(c, Function::GetIntegerStatus, |inst| {
-            no_such_status(inst, Function::GetIntegerStatus, kind)
-        })
-    }
+    let f = Function::GetIntegerStatus;
+    unsafe { with::<M>(c, f, |inst| no_such_status(inst, f, kind)) }
 }
 
 /// `fmi2GetBooleanStatus(fmi2Terminated)`: whether the model asked to end the simulation.
@@ -680,11 +639,8 @@ pub unsafe fn get_boolean_status<M: Model>(
 ) -> fmi2Status {
     let f = Function::GetBooleanStatus;
     unsafe {
-        call::<M>(c, f, |inst| match kind {
-            FMI2_TERMINATED => {
-                *out(value, f)? = i32::from(inst.terminate_requested);
-                Ok(Status::Ok)
-            }
+        with::<M>(c, f, |inst| match kind {
+            FMI2_TERMINATED => answer(inst, f, value, |i| i.terminated().map(i32::from)),
             k => no_such_status(inst, f, k),
         })
     }
@@ -695,11 +651,8 @@ pub unsafe fn get_string_status<M: Model>(
     kind: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        call::<M>(c, Function::GetStringStatus, |inst| {
-            no_such_status(inst, Function::GetStringStatus, kind)
-        })
-    }
+    let f = Function::GetStringStatus;
+    unsafe { with::<M>(c, f, |inst| no_such_status(inst, f, kind)) }
 }
 
 /// What [`describe`] returns.

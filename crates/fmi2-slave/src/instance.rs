@@ -2,16 +2,71 @@
 //! table with its value-reference index. All mutable state of the layer lives here (no
 //! globals), so any number of instances can run in any threads.
 //!
-//! The methods implement the function bodies after the state check of [`crate::abi`]; they
-//! return `Err(message)` for `fmi2Error` (the caller logs it and enters `Error`).
+//! [`Instance`] is the FMI 2.0 Co-Simulation interface as a safe Rust API, and the one
+//! implementation of it: every public method is one FMI function and runs, in this order,
+//! the state check of the standard's table ([`Function::allowed`]), the debug log of the
+//! call, and the function body with panics caught. A body's error is logged, the instance
+//! enters `Error` and the method returns a [`CallError`]; a panic in the model enters `Fatal`.
+//! The C ABI ([`crate::abi`]) only converts pointers and lengths and calls these methods, so
+//! an FMU driven through its C symbols and a Rust program driving `Instance<M>` directly
+//! (the orchestrator's native mode) run the same state machine and the same checks.
+//!
+//! ```
+//! use fmi2_slave::{Experiment, Instance, Logger, Model, ModelError, State, Status, StepError, Table};
+//!
+//! #[derive(Clone, serde::Serialize, serde::Deserialize)]
+//! pub struct Gain { u: f64, y: f64, k: f64 }
+//!
+//! impl Model for Gain {
+//!     const MODEL_NAME: &'static str = "Gain";
+//!     const MODEL_IDENTIFIER: &'static str = "Gain";
+//!     const DESCRIPTION: &'static str = "y = k u of the previous step's input";
+//!     fn variables() -> Table<Self> {
+//!         let mut t = Table::new();
+//!         t.real(1, "u", |m: &mut Self, _| &mut m.u).input();
+//!         t.real(2, "y", |m: &mut Self, _| &mut m.y).output();
+//!         t.real(3, "k", |m: &mut Self, _| &mut m.k).tunable().range(-10.0, 10.0);
+//!         t
+//!     }
+//!     fn new() -> Self { Gain { u: 0.0, y: 0.0, k: 1.0 } }
+//!     fn exit_initialization(&mut self, _: &Experiment) -> Result<(), ModelError> { Ok(()) }
+//!     fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), StepError> {
+//!         self.y = self.k * self.u;
+//!         Ok(())
+//!     }
+//! }
+//!
+//! let guid = fmi2_slave::guid_or_error::<Gain>().unwrap();
+//! let logger = Logger::with_callback("g", false, |r| eprintln!("{}: {}", r.instance_name, r.message));
+//! let mut g = Instance::<Gain>::instantiate("g", &guid, None, logger).unwrap();
+//! // A step before initialization is an illegal call sequence, as through the C ABI.
+//! let e = g.do_step(0.0, 0.1).unwrap_err();
+//! assert_eq!(e.status, Status::Error);
+//! assert_eq!(e.message, "fmi2DoStep: illegal call sequence: not allowed in state Instantiated");
+//! assert_eq!(g.state(), State::Error);
+//! g.reset().unwrap();
+//! g.setup_experiment(None, 0.0, None).unwrap();
+//! g.enter_initialization_mode().unwrap();
+//! g.exit_initialization_mode().unwrap();
+//! g.set_real(&[1, 3], &[2.0, 3.0]).unwrap(); // u, and the tunable k between steps
+//! assert_eq!(g.do_step(0.0, 0.1), Ok(Status::Ok));
+//! let mut y = [0.0];
+//! g.get_real(&[2], &mut y).unwrap();
+//! assert_eq!(y[0], 6.0);
+//! // Outputs cannot be set; the error names the variable and the reason.
+//! let e = g.set_real(&[2], &[1.0]).unwrap_err();
+//! assert!(e.message.contains("`y`") && e.message.contains("cannot be set"), "{e}");
+//! ```
 
+use std::any::Any;
 use std::ffi::CString;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use crate::ffi::Status;
 use crate::logging::Logger;
 use crate::model::{Experiment, Model, StepError};
-use crate::state::State;
+use crate::state::{Function, State};
 use crate::variables::{Causality, Table, Type, Value, Variable};
 
 /// Marks a live instance (checked on every call, cleared on free).
@@ -23,6 +78,34 @@ pub const MAX_VALUE_REFERENCE: u32 = 1 << 20;
 /// Relative tolerance of the `currentCommunicationPoint` check in `fmi2DoStep`.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
+/// Why an FMI call failed: `fmi2Error` (the instance is now in state `Error`) or
+/// `fmi2Fatal` (a panic in the model; the instance is now `Fatal`). The message names the
+/// function and the problem, and is the one the logger received.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
+pub struct CallError {
+    /// The FMI function that failed.
+    pub function: Function,
+    /// `Status::Error` or `Status::Fatal`.
+    pub status: Status,
+    pub message: String,
+}
+
+/// What an FMI call returns: `Ok` with `fmi2OK` or a non-failing status (`fmi2Discard` from
+/// [`Instance::do_step`] and the status inquiries), or the failure.
+pub type CallResult<T = Status> = Result<T, CallError>;
+
+fn panic_message(payload: &(dyn Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "(no message)".to_string()
+    }
+}
+
+/// One FMI 2.0 Co-Simulation instance of the model `M` (see the module documentation).
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     pub(crate) state: State,
@@ -51,12 +134,63 @@ pub struct Instance<M: Model> {
 }
 
 impl<M: Model> Instance<M> {
-    pub(crate) fn new(
-        logger: Logger,
-        guid: String,
-        table: Table<M>,
+    /// `fmi2Instantiate` of a Co-Simulation instance: `guid` must be the FMU's GUID
+    /// ([`guid_or_error`](crate::guid_or_error) of `M`, the `guid` of its modelDescription.xml),
+    /// `resources` is the unpacked `resources/` folder, if any. A failure is logged (with
+    /// status Error) and returned.
+    pub fn instantiate(
+        instance_name: &str,
+        guid: &str,
         resources: Option<PathBuf>,
-    ) -> Result<Self, String> {
+        logger: Logger,
+    ) -> CallResult<Self> {
+        Self::instantiate_with(
+            &crate::abi::guid_or_error::<M>(),
+            instance_name,
+            Some(guid),
+            resources,
+            logger,
+        )
+    }
+
+    /// [`Instance::instantiate`] with the FMU's own GUID computed beforehand (the C ABI
+    /// computes it once per process); `guid` is `None` when the environment passed NULL.
+    pub(crate) fn instantiate_with(
+        own_guid: &Result<String, String>,
+        instance_name: &str,
+        guid: Option<&str>,
+        resources: Option<PathBuf>,
+        logger: Logger,
+    ) -> CallResult<Self> {
+        let fail = |logger: Logger, msg: String| {
+            let message = format!("fmi2Instantiate: {msg}");
+            logger.log(Status::Error, &message);
+            Err(CallError {
+                function: Function::Instantiate,
+                status: Status::Error,
+                message,
+            })
+        };
+        if instance_name.trim().is_empty() {
+            return fail(logger, "instanceName must be a non-empty string".into());
+        }
+        let own_guid = match own_guid {
+            Ok(g) => g,
+            Err(e) => return fail(logger, format!("invalid variable table: {e}")),
+        };
+        match guid {
+            Some(g) if g == own_guid => {}
+            Some(g) => {
+                return fail(
+                    logger,
+                    format!(
+                        "fmuGUID {g} does not match this FMU's GUID {own_guid}: the modelDescription.xml belongs to another build"
+                    ),
+                );
+            }
+            None => return fail(logger, "fmuGUID is NULL".into()),
+        }
+        let table = M::variables();
         let mut by_vr = Vec::new();
         for (i, v) in table.vars.iter().enumerate() {
             let vr = v.value_reference as usize;
@@ -66,12 +200,30 @@ impl<M: Model> Instance<M> {
             by_vr[vr] = (i as u32, v.ty());
         }
         let mut model = M::new();
-        model.instantiated(resources.as_deref()).map_err(|e| e.0)?;
+        let instantiated = catch_unwind(AssertUnwindSafe(|| {
+            model.instantiated(resources.as_deref())
+        }));
+        match instantiated {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => return fail(logger, e.0),
+            Err(payload) => {
+                return fail(
+                    logger,
+                    format!("panic in the model: {}", panic_message(payload.as_ref())),
+                );
+            }
+        }
+        logger.debug(|| {
+            format!(
+                "fmi2Instantiate: {} instance `{instance_name}`",
+                M::MODEL_IDENTIFIER
+            )
+        });
         Ok(Instance {
             magic: INSTANCE_MAGIC,
             state: State::Instantiated,
             logger,
-            guid,
+            guid: own_guid.clone(),
             table,
             by_vr,
             model,
@@ -86,6 +238,113 @@ impl<M: Model> Instance<M> {
             initial_dirty: false,
             strings: Vec::new(),
         })
+    }
+
+    /// The state of the Co-Simulation state machine.
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.logger.instance_name()
+    }
+
+    /// The FMU's GUID.
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+
+    /// The variable table.
+    pub fn variables(&self) -> &Table<M> {
+        &self.table
+    }
+
+    /// The model, read-only (changes go through the setters and their checks).
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// Runs the FMI function `f`: the state check, the debug log of the call, then `body`
+    /// with panics caught. An `Err(message)` of the body is logged (prefixed with the
+    /// function's name unless it names one) and enters `Error`; a panic enters `Fatal`.
+    #[inline]
+    pub(crate) fn call<T>(
+        &mut self,
+        f: Function,
+        body: impl FnOnce(&mut Self) -> Result<T, String>,
+    ) -> CallResult<T> {
+        if !f.supported() {
+            return Err(self.fail(
+                f,
+                format!(
+                    "{}: not supported by this FMU (FMI 2.0 Co-Simulation only; see the capability flags in modelDescription.xml)",
+                    f.name()
+                ),
+            ));
+        }
+        if !f.allowed().contains(self.state) {
+            return Err(self.fail(
+                f,
+                format!(
+                    "{}: illegal call sequence: not allowed in state {}",
+                    f.name(),
+                    self.state.name()
+                ),
+            ));
+        }
+        self.logger
+            .debug(|| format!("{} in state {}", f.name(), self.state.name()));
+        match catch_unwind(AssertUnwindSafe(|| body(self))) {
+            Ok(Ok(v)) => Ok(v),
+            Ok(Err(msg)) => Err(self.fail(f, msg)),
+            Err(payload) => Err(self.fatal(
+                f,
+                format!(
+                    "{}: panic in the model: {}",
+                    f.name(),
+                    panic_message(payload.as_ref())
+                ),
+            )),
+        }
+    }
+
+    /// The state check of `f`, then the failure `message` (an argument the C ABI could not
+    /// convert): the same log, state and result as a failing body.
+    #[cold]
+    pub(crate) fn reject(&mut self, f: Function, message: String) -> CallResult {
+        self.call(f, |_| Err(message))
+    }
+
+    /// Logs `msg` as an error and enters `Error` (unless already `Fatal`).
+    #[cold]
+    fn fail(&mut self, f: Function, msg: String) -> CallError {
+        let message = if msg.starts_with("fmi2") {
+            msg
+        } else {
+            format!("{}: {msg}", f.name())
+        };
+        self.logger.log(Status::Error, &message);
+        if self.state != State::Fatal {
+            self.state = State::Error;
+        }
+        CallError {
+            function: f,
+            status: Status::Error,
+            message,
+        }
+    }
+
+    /// Enters `Fatal` and logs `message` (a panic; a panicking logger is ignored).
+    #[cold]
+    pub(crate) fn fatal(&mut self, f: Function, message: String) -> CallError {
+        self.state = State::Fatal;
+        let logger = &self.logger;
+        let _ = catch_unwind(AssertUnwindSafe(|| logger.log(Status::Fatal, &message)));
+        CallError {
+            function: f,
+            status: Status::Fatal,
+            message,
+        }
     }
 
     #[inline]
@@ -107,6 +366,19 @@ impl<M: Model> Instance<M> {
                 v.name,
                 v.ty().name()
             ),
+        }
+    }
+
+    /// The value and value-reference arrays of a get or set have the same length (always
+    /// so through the C ABI, which has one `nvr`).
+    #[inline]
+    fn same_length(function: &str, vrs: usize, values: usize) -> Result<(), String> {
+        if vrs == values {
+            Ok(())
+        } else {
+            Err(format!(
+                "{function}: {vrs} value references but {values} values"
+            ))
         }
     }
 
@@ -151,7 +423,192 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub(crate) fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, String> {
+    /// `fmi2SetDebugLogging`: `categories` empty = all (see [`crate::logging`]).
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> CallResult {
+        self.call(Function::SetDebugLogging, |i| {
+            i.logger.set_debug_logging(on, categories)?;
+            Ok(Status::Ok)
+        })
+    }
+
+    /// `fmi2GetReal`.
+    #[inline]
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        self.call(Function::GetReal, |i| i.get_real_body(vrs, out))
+    }
+
+    /// `fmi2GetInteger` (Integer and Enumeration variables).
+    #[inline]
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        self.call(Function::GetInteger, |i| i.get_integer_body(vrs, out))
+    }
+
+    /// `fmi2GetBoolean`: fmi2Boolean values (0 or 1).
+    #[inline]
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        self.call(Function::GetBoolean, |i| i.get_boolean_body(vrs, out))
+    }
+
+    /// `fmi2GetString`: the strings (NUL characters shown as `\0`), valid until the next
+    /// `get_string`.
+    pub fn get_string(&mut self, vrs: &[u32]) -> CallResult<&[CString]> {
+        self.call(Function::GetString, |i| i.get_string_body(vrs))?;
+        Ok(&self.strings)
+    }
+
+    /// `fmi2SetReal`: finite values within the variables' bounds, of variables settable in
+    /// the current state.
+    #[inline]
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        self.call(Function::SetReal, |i| i.set_real_body(vrs, values))
+    }
+
+    /// `fmi2SetInteger` (Integer and Enumeration variables).
+    #[inline]
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.call(Function::SetInteger, |i| i.set_integer_body(vrs, values))
+    }
+
+    /// `fmi2SetBoolean`: fmi2Boolean values, fmi2True (1) or fmi2False (0); anything else is
+    /// rejected.
+    #[inline]
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.call(Function::SetBoolean, |i| i.set_boolean_body(vrs, values))
+    }
+
+    /// `fmi2SetString`.
+    pub fn set_string<S: AsRef<str>>(&mut self, vrs: &[u32], values: &[S]) -> CallResult {
+        self.set_string_by(vrs, values.len(), |k| Some(values[k].as_ref()))
+    }
+
+    /// `fmi2SetString` with value `k` given by `value(k)`: `None` for a NULL or non-UTF-8
+    /// C string (refused when its variable is reached).
+    pub(crate) fn set_string_by<'s>(
+        &mut self,
+        vrs: &[u32],
+        n: usize,
+        value: impl Fn(usize) -> Option<&'s str>,
+    ) -> CallResult {
+        self.call(Function::SetString, |i| i.set_string_body(vrs, n, value))
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult {
+        self.call(Function::SetupExperiment, |i| {
+            i.setup_experiment_body(tolerance, start_time, stop_time)
+        })
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.call(Function::EnterInitializationMode, |i| {
+            i.initial_dirty = true;
+            i.state = State::InitializationMode;
+            Ok(Status::Ok)
+        })
+    }
+
+    /// `fmi2ExitInitializationMode`: the model validates its parameters and computes its
+    /// outputs at the start time.
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.call(Function::ExitInitializationMode, |i| {
+            let experiment = Experiment {
+                start_time: i.start_time,
+                stop_time: i.stop_time,
+                tolerance: i.tolerance,
+            };
+            i.model
+                .exit_initialization(&experiment)
+                .map_err(|e| format!("fmi2ExitInitializationMode: {e}"))?;
+            i.time = i.start_time;
+            i.parameters_dirty = false;
+            i.state = State::StepComplete;
+            Ok(Status::Ok)
+        })
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> CallResult {
+        self.call(Function::Terminate, |i| {
+            i.model.terminate();
+            i.state = State::Terminated;
+            Ok(Status::Ok)
+        })
+    }
+
+    /// `fmi2Reset`: a fresh model, back in state `Instantiated`.
+    pub fn reset(&mut self) -> CallResult {
+        self.call(Function::Reset, |i| {
+            let mut model = M::new();
+            model
+                .instantiated(i.resources.as_deref())
+                .map_err(|e| format!("fmi2Reset: {e}"))?;
+            i.model = model;
+            i.state = State::Instantiated;
+            i.time = 0.0;
+            i.start_time = 0.0;
+            i.stop_time = None;
+            i.tolerance = None;
+            i.terminate_requested = false;
+            i.last_step = Status::Ok;
+            i.parameters_dirty = false;
+            Ok(Status::Ok)
+        })
+    }
+
+    /// `fmi2DoStep(t, h)` (section 4.2.2): `t` must be the instance's time (relative
+    /// tolerance [`TIME_TOLERANCE`]), `h > 0`, the step must end by the stop time; tunable
+    /// parameters set since the last step reach the model (`Model::parameters_changed`)
+    /// first. `Ok(Status::Discard)`: the model discarded the step (state `StepFailed`).
+    #[inline]
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        self.call(Function::DoStep, |i| i.do_step_body(t, h))
+    }
+
+    /// `fmi2CancelStep`: only allowed in `StepInProgress`, which is never entered (the steps
+    /// are synchronous), so always the illegal-call error.
+    pub fn cancel_step(&mut self) -> CallResult {
+        self.call(Function::CancelStep, |_| Ok(Status::Ok))
+    }
+
+    /// `fmi2GetStatus(fmi2DoStepStatus)`: the status of the last `fmi2DoStep`.
+    pub fn do_step_status(&mut self) -> CallResult<Status> {
+        self.call(Function::GetStatus, |i| Ok(i.last_step))
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`: the end of the last completed step.
+    pub fn last_successful_time(&mut self) -> CallResult<f64> {
+        self.call(Function::GetRealStatus, |i| Ok(i.time))
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: whether the model asked to end the simulation.
+    pub fn terminated(&mut self) -> CallResult<bool> {
+        self.call(Function::GetBooleanStatus, |i| Ok(i.terminate_requested))
+    }
+
+    /// A status inquiry `f` for a kind it does not answer: `fmi2Discard` with `message`
+    /// logged (section 4.2.3).
+    pub(crate) fn status_unavailable(&mut self, f: Function, message: String) -> CallResult {
+        self.call(f, |i| {
+            i.logger.log(Status::Discard, &message);
+            Ok(Status::Discard)
+        })
+    }
+
+    /// A function this FMU does not support: logged, `fmi2Error`.
+    pub(crate) fn unsupported(&mut self, f: Function) -> CallResult {
+        debug_assert!(!f.supported());
+        self.call(f, |_| Ok(Status::Error))
+    }
+
+    #[inline]
+    fn get_real_body(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, String> {
+        Self::same_length("fmi2GetReal", vrs.len(), out.len())?;
         self.refresh_initial("fmi2GetReal")?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let i = self.var("fmi2GetReal", *vr, &[Type::Real])?;
@@ -163,7 +620,9 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub(crate) fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, String> {
+    #[inline]
+    fn get_integer_body(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, String> {
+        Self::same_length("fmi2GetInteger", vrs.len(), out.len())?;
         self.refresh_initial("fmi2GetInteger")?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let i = self.var("fmi2GetInteger", *vr, &[Type::Integer, Type::Enumeration])?;
@@ -177,7 +636,9 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub(crate) fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, String> {
+    #[inline]
+    fn get_boolean_body(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<Status, String> {
+        Self::same_length("fmi2GetBoolean", vrs.len(), out.len())?;
         self.refresh_initial("fmi2GetBoolean")?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let i = self.var("fmi2GetBoolean", *vr, &[Type::Boolean])?;
@@ -189,8 +650,8 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// Returns the strings; they stay valid until the next `fmi2GetString`.
-    pub(crate) fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], String> {
+    /// Fills `self.strings`; they stay valid until the next `fmi2GetString`.
+    fn get_string_body(&mut self, vrs: &[u32]) -> Result<(), String> {
         self.refresh_initial("fmi2GetString")?;
         let mut strings = Vec::with_capacity(vrs.len());
         for vr in vrs {
@@ -202,10 +663,12 @@ impl<M: Model> Instance<M> {
             }
         }
         self.strings = strings;
-        Ok(&self.strings)
+        Ok(())
     }
 
-    pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<Status, String> {
+    #[inline]
+    fn set_real_body(&mut self, vrs: &[u32], values: &[f64]) -> Result<Status, String> {
+        Self::same_length("fmi2SetReal", vrs.len(), values.len())?;
         for (vr, &x) in vrs.iter().zip(values) {
             let i = self.var("fmi2SetReal", *vr, &[Type::Real])?;
             let v = &self.table.vars[i];
@@ -236,7 +699,9 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, String> {
+    #[inline]
+    fn set_integer_body(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, String> {
+        Self::same_length("fmi2SetInteger", vrs.len(), values.len())?;
         for (vr, &x) in vrs.iter().zip(values) {
             let i = self.var("fmi2SetInteger", *vr, &[Type::Integer, Type::Enumeration])?;
             let v = &self.table.vars[i];
@@ -281,7 +746,9 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, String> {
+    #[inline]
+    fn set_boolean_body(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, String> {
+        Self::same_length("fmi2SetBoolean", vrs.len(), values.len())?;
         for (vr, &x) in vrs.iter().zip(values) {
             let i = self.var("fmi2SetBoolean", *vr, &[Type::Boolean])?;
             let v = &self.table.vars[i];
@@ -300,16 +767,18 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub(crate) fn set_string(
+    fn set_string_body<'s>(
         &mut self,
         vrs: &[u32],
-        values: &[Option<&str>],
+        n: usize,
+        value: impl Fn(usize) -> Option<&'s str>,
     ) -> Result<Status, String> {
-        for (vr, x) in vrs.iter().zip(values) {
+        Self::same_length("fmi2SetString", vrs.len(), n)?;
+        for (k, vr) in vrs.iter().enumerate() {
             let i = self.var("fmi2SetString", *vr, &[Type::String])?;
             let v = &self.table.vars[i];
             self.check_settable("fmi2SetString", v)?;
-            let Some(x) = x else {
+            let Some(x) = value(k) else {
                 return Err(format!(
                     "fmi2SetString: `{}`: the value is NULL or not UTF-8",
                     v.name
@@ -323,7 +792,7 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub(crate) fn setup_experiment(
+    fn setup_experiment_body(
         &mut self,
         tolerance: Option<f64>,
         start_time: f64,
@@ -348,52 +817,8 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub(crate) fn enter_initialization_mode(&mut self) -> Result<Status, String> {
-        self.initial_dirty = true;
-        self.state = State::InitializationMode;
-        Ok(Status::Ok)
-    }
-
-    pub(crate) fn exit_initialization_mode(&mut self) -> Result<Status, String> {
-        let experiment = Experiment {
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            tolerance: self.tolerance,
-        };
-        self.model
-            .exit_initialization(&experiment)
-            .map_err(|e| format!("fmi2ExitInitializationMode: {e}"))?;
-        self.time = self.start_time;
-        self.parameters_dirty = false;
-        self.state = State::StepComplete;
-        Ok(Status::Ok)
-    }
-
-    pub(crate) fn terminate(&mut self) -> Result<Status, String> {
-        self.model.terminate();
-        self.state = State::Terminated;
-        Ok(Status::Ok)
-    }
-
-    pub(crate) fn reset(&mut self) -> Result<Status, String> {
-        let mut model = M::new();
-        model
-            .instantiated(self.resources.as_deref())
-            .map_err(|e| format!("fmi2Reset: {e}"))?;
-        self.model = model;
-        self.state = State::Instantiated;
-        self.time = 0.0;
-        self.start_time = 0.0;
-        self.stop_time = None;
-        self.tolerance = None;
-        self.terminate_requested = false;
-        self.last_step = Status::Ok;
-        self.parameters_dirty = false;
-        Ok(Status::Ok)
-    }
-
-    /// `fmi2DoStep` (section 4.2.2).
-    pub(crate) fn do_step(&mut self, t: f64, h: f64) -> Result<Status, String> {
+    #[inline]
+    fn do_step_body(&mut self, t: f64, h: f64) -> Result<Status, String> {
         if !(h > 0.0 && h.is_finite()) {
             return Err(format!(
                 "fmi2DoStep: communicationStepSize = {h} must be > 0"

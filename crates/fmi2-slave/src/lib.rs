@@ -6,6 +6,10 @@
 //! modelDescription.xml ([`model_description`]) and documentation/index.html
 //! ([`documentation`]). The state machine of the standard is the table in [`state`].
 //!
+//! [`Instance`] is one FMU instance as a safe Rust API (one method per FMI function, with
+//! the state machine and every check); the C ABI ([`abi`]) is a thin layer over it, so a
+//! Rust program that links a model and drives `Instance<M>` runs exactly what the FMU runs.
+//!
 //! ```
 //! use fmi2_slave::{Experiment, Model, ModelError, StepError, Table, units};
 //!
@@ -74,9 +78,14 @@ pub mod state;
 mod variables;
 mod xml;
 
+pub use abi::guid_or_error;
 pub use codec::EnumCodec;
+pub use ffi::Status;
 pub use html::documentation;
+pub use instance::{CallError, CallResult, Instance, MAX_VALUE_REFERENCE, TIME_TOLERANCE};
+pub use logging::{Logger, Record};
 pub use model::{DefaultExperiment, Experiment, Model, ModelError, StepError};
+pub use state::{Function, State};
 pub use variables::{
     Causality, EnumType, FmiEnum, Initial, Table, Type, Unit, Value, Variability, Variable, Vars,
     units,

@@ -8,6 +8,11 @@
 //! a return status. Debug messages (status OK, category `logCalls`) are forwarded only while
 //! debug logging is on (`loggingOn` of `fmi2Instantiate`, or `fmi2SetDebugLogging`). With an
 //! explicit category list, Warning and Discard messages are filtered by their category too.
+//!
+//! The same filter serves two sinks: the environment's C callback (FMI mode, through the C
+//! ABI) and a Rust closure ([`Logger::with_callback`], for a Rust program that drives an
+//! [`Instance`](crate::Instance) directly). The closure gets the message as it is, without the
+//! `#` escaping of the C logger syntax.
 
 use std::ffi::{CString, c_char};
 
@@ -31,17 +36,42 @@ pub const CATEGORIES: &[(&str, &str)] = &[
 
 const LOG_CALLS: usize = 4;
 
-/// The per-instance logger: a copy of the callbacks, the instance name and the switches.
+/// One log message, as a Rust log callback receives it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Record<'a> {
+    pub instance_name: &'a str,
+    /// The status the message explains (`Ok` for debug messages).
+    pub status: Status,
+    /// One of [`CATEGORIES`].
+    pub category: &'a str,
+    pub message: &'a str,
+}
+
+/// A Rust log callback.
+pub type Callback = Box<dyn Fn(&Record<'_>) + Send>;
+
+/// Where forwarded messages go.
+enum Sink {
+    /// The environment's `fmi2CallbackFunctions` (the instance name escaped for it).
+    C {
+        callbacks: CallbackFunctions,
+        instance_name: CString,
+    },
+    Rust(Callback),
+}
+
+/// The per-instance logger: the sink, the instance name and the switches.
 pub struct Logger {
-    callbacks: CallbackFunctions,
-    instance_name: CString,
+    sink: Sink,
+    instance_name: String,
     debug: bool,
     /// Enabled flags for the first five categories.
     enabled: [bool; 5],
 }
 
-// SAFETY: the callbacks are plain C function pointers and the environment pointer is only
-// passed back to them; FMI lets an instance be used from any thread (one at a time).
+// SAFETY: the C callbacks are plain C function pointers and the environment pointer is only
+// passed back to them; FMI lets an instance be used from any thread (one at a time). The
+// Rust callback is `Send` by its type.
 unsafe impl Send for Logger {}
 
 /// `#` -> `##`, NUL -> `\0`.
@@ -68,22 +98,54 @@ fn category_of(status: Status) -> usize {
 }
 
 impl Logger {
+    /// A logger that forwards to the environment's C callback (`fmi2Instantiate`).
     pub fn new(callbacks: CallbackFunctions, instance_name: &str, debug: bool) -> Self {
         Logger {
-            callbacks,
-            instance_name: escape(instance_name),
+            sink: Sink::C {
+                callbacks,
+                instance_name: escape(instance_name),
+            },
+            instance_name: instance_name.to_string(),
             debug,
             enabled: [true; 5],
         }
     }
 
+    /// A logger that forwards to a Rust closure, with the same filter as the C callback:
+    /// `debug` is `loggingOn` of `fmi2Instantiate`.
+    pub fn with_callback(
+        instance_name: &str,
+        debug: bool,
+        callback: impl Fn(&Record<'_>) + Send + 'static,
+    ) -> Self {
+        Logger {
+            sink: Sink::Rust(Box::new(callback)),
+            instance_name: instance_name.to_string(),
+            debug,
+            enabled: [true; 5],
+        }
+    }
+
+    /// A logger that drops every message (the errors still reach the caller as values).
+    pub fn silent(instance_name: &str) -> Self {
+        Self::with_callback(instance_name, false, |_| {})
+    }
+
     pub fn instance_name(&self) -> &str {
-        self.instance_name.to_str().unwrap_or("?")
+        &self.instance_name
+    }
+
+    fn has_sink(&self) -> bool {
+        match &self.sink {
+            Sink::C { callbacks, .. } => callbacks.logger.is_some(),
+            Sink::Rust(_) => true,
+        }
     }
 
     /// Whether a debug message would be forwarded (to skip formatting it otherwise).
+    #[inline]
     pub fn debug_enabled(&self) -> bool {
-        self.debug && self.enabled[LOG_CALLS] && self.callbacks.logger.is_some()
+        self.debug && self.enabled[LOG_CALLS] && self.has_sink()
     }
 
     /// Forward `message` with `status` under the status's category.
@@ -100,6 +162,7 @@ impl Logger {
     }
 
     /// A debug message (category `logCalls`), formatted only when it will be forwarded.
+    #[inline]
     pub fn debug(&self, message: impl FnOnce() -> String) {
         if self.debug_enabled() {
             self.emit(Status::Ok, CATEGORIES[LOG_CALLS].0, &message());
@@ -107,22 +170,35 @@ impl Logger {
     }
 
     fn emit(&self, status: Status, category: &str, message: &str) {
-        let Some(logger) = self.callbacks.logger else {
-            return;
-        };
-        let category = CString::new(category).expect("category names have no NUL");
-        let message = escape(message);
-        // SAFETY: the callback was given by the environment for this purpose; every string
-        // argument is NUL-terminated and outlives the call.
-        unsafe {
-            logger(
-                self.callbacks.component_environment,
-                self.instance_name.as_ptr(),
-                status as u32,
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr() as *const c_char,
-            );
+        match &self.sink {
+            Sink::C {
+                callbacks,
+                instance_name,
+            } => {
+                let Some(logger) = callbacks.logger else {
+                    return;
+                };
+                let category = CString::new(category).expect("category names have no NUL");
+                let message = escape(message);
+                // SAFETY: the callback was given by the environment for this purpose; every
+                // string argument is NUL-terminated and outlives the call.
+                unsafe {
+                    logger(
+                        callbacks.component_environment,
+                        instance_name.as_ptr(),
+                        status as u32,
+                        category.as_ptr(),
+                        c"%s".as_ptr(),
+                        message.as_ptr() as *const c_char,
+                    );
+                }
+            }
+            Sink::Rust(callback) => callback(&Record {
+                instance_name: &self.instance_name,
+                status,
+                category,
+                message,
+            }),
         }
     }
 
@@ -163,6 +239,44 @@ mod tests {
             component_environment: std::ptr::null_mut(),
         };
         Logger::new(cb, "i", false)
+    }
+
+    #[test]
+    fn rust_callback_gets_the_unescaped_message_under_the_same_filter() {
+        use std::sync::{Arc, Mutex};
+        let seen = Arc::new(Mutex::new(Vec::new()));
+        let s = seen.clone();
+        let mut l = Logger::with_callback("a#b", false, move |r| {
+            s.lock().unwrap().push((
+                r.instance_name.to_string(),
+                r.status,
+                r.category.to_string(),
+                r.message.to_string(),
+            ))
+        });
+        l.debug(|| "not forwarded: debug logging is off".into());
+        l.log(Status::Error, "x#1 100%");
+        l.set_debug_logging(true, &["logCalls"]).unwrap();
+        l.log(Status::Warning, "filtered: logStatusWarning is off");
+        l.debug(|| "forwarded".into());
+        let seen = seen.lock().unwrap();
+        assert_eq!(
+            *seen,
+            [
+                (
+                    "a#b".into(),
+                    Status::Error,
+                    "logStatusError".into(),
+                    "x#1 100%".into()
+                ),
+                (
+                    "a#b".into(),
+                    Status::Ok,
+                    "logCalls".into(),
+                    "forwarded".into()
+                ),
+            ]
+        );
     }
 
     #[test]
