@@ -1,17 +1,20 @@
 //! Native mode (`--native`): the FMU's Rust model (an `fmi2_slave::Model`) linked into the
-//! orchestrator and driven through its variable table with the same value references, so
-//! the results equal the FMI run's bit for bit while skipping the C ABI.
+//! orchestrator and driven through `fmi2_slave::Instance`, the FMU's own FMI layer without
+//! the C ABI: the same state machine, the same settable, type, range and Boolean checks,
+//! `parameters_changed` and doStep time checks, the same value references and messages. So
+//! native results equal the FMI run's bit for bit, and a call the FMU refuses is refused
+//! here too.
 //!
 //! A registry maps a modelIdentifier to a native constructor. The FMU file is still
 //! imported (its modelDescription drives validation), and the linked model must have the
 //! FMU's GUID (fmi2-slave derives it from the variable table), so native and FMI mode run
-//! the same model.
+//! the same model. The instance logs into [`crate::fmu_log`] as an FMU's logger callback
+//! does in FMI mode (same levels), so a failed run reports the same FMU log.
 
-use std::path::PathBuf;
 use std::sync::RwLock;
 
 use anyhow::{Result, bail};
-use fmi2_slave::{Experiment, Model, StepError, Table, Value};
+use fmi2_slave::{CallResult, Instance, Logger, Model, Record};
 
 use crate::fmu::Fmu;
 use crate::slave::{Failure, Slave, Status};
@@ -63,71 +66,60 @@ pub fn instantiate(fmu: &Fmu, name: &str) -> Result<Box<dyn Slave>> {
     }
 }
 
-/// A Rust model behind the [`Slave`] interface.
+/// The `log` level of an FMU message with `status`: the mapping of the `fmi` crate's
+/// logger callback, which captures FMU messages in FMI mode.
+fn level(status: fmi2_slave::Status) -> log::Level {
+    match status {
+        fmi2_slave::Status::Ok | fmi2_slave::Status::Pending => log::Level::Info,
+        fmi2_slave::Status::Warning => log::Level::Warn,
+        fmi2_slave::Status::Discard => log::Level::Trace,
+        fmi2_slave::Status::Error | fmi2_slave::Status::Fatal => log::Level::Error,
+    }
+}
+
+/// The FMI status of a call as the master sees it (as `FmiSlave` maps the `fmi` crate's).
+#[inline]
+fn status(r: CallResult) -> Status {
+    let s = match r {
+        Ok(s) => s,
+        Err(e) => e.status,
+    };
+    match s {
+        fmi2_slave::Status::Ok | fmi2_slave::Status::Warning | fmi2_slave::Status::Pending => {
+            Ok(())
+        }
+        fmi2_slave::Status::Discard => Err(Failure::Discard),
+        fmi2_slave::Status::Error => Err(Failure::Error),
+        fmi2_slave::Status::Fatal => Err(Failure::Fatal),
+    }
+}
+
+/// A Rust model behind the [`Slave`] interface: an `fmi2_slave::Instance` of it.
 pub struct NativeSlave<M: Model> {
-    name: String,
-    model: M,
-    table: Table<M>,
-    by_vr: Vec<u32>,
-    resources: Option<PathBuf>,
-    experiment: Experiment,
+    instance: Instance<M>,
 }
 
 impl<M: Model> NativeSlave<M> {
+    /// Instantiates `M` with the GUID of the FMU file: a model built from other code than
+    /// the FMU is refused by fmi2Instantiate's GUID check, as in FMI mode.
     fn create(fmu: &Fmu, name: &str) -> Result<Box<dyn Slave>> {
-        let table = M::variables();
-        let guid = fmi2_slave::guid_of::<M>(&table);
-        if guid != fmu.description.guid {
-            bail!(
-                "--native: the linked model `{}` has GUID {guid}, the FMU {} has {}: the FMU was built from other code",
-                M::MODEL_IDENTIFIER,
-                fmu.path.display(),
-                fmu.description.guid
-            );
-        }
-        let mut by_vr = Vec::new();
-        for (i, v) in table.vars.iter().enumerate() {
-            let vr = v.value_reference as usize;
-            if by_vr.len() <= vr {
-                by_vr.resize(vr + 1, u32::MAX);
-            }
-            by_vr[vr] = i as u32;
-        }
+        let logger = Logger::with_callback(name, false, |r: &Record<'_>| {
+            crate::fmu_log::push(r.instance_name, level(r.status), r.message.to_string())
+        });
         let resources = Some(fmu.unpacked().join("resources"));
-        let mut model = M::new();
-        if let Err(e) = model.instantiated(resources.as_deref()) {
-            bail!(
-                "cannot instantiate `{name}` (native {}): {e}",
+        match Instance::<M>::instantiate(name, &fmu.description.guid, resources, logger) {
+            Ok(instance) => Ok(Box::new(NativeSlave { instance })),
+            Err(e) => bail!(
+                "--native: cannot instantiate `{name}` from {} with the linked model `{}`: {e}",
+                fmu.path.display(),
                 M::MODEL_IDENTIFIER
-            );
-        }
-        Ok(Box::new(NativeSlave {
-            name: name.to_string(),
-            model,
-            table,
-            by_vr,
-            resources,
-            experiment: Experiment {
-                start_time: 0.0,
-                stop_time: None,
-                tolerance: None,
-            },
-        }))
-    }
-
-    fn error(&self, message: String) -> Failure {
-        crate::fmu_log::push(&self.name, log::Level::Error, message);
-        Failure::Error
-    }
-
-    fn var(&self, vr: u32) -> std::result::Result<usize, Failure> {
-        match self.by_vr.get(vr as usize) {
-            Some(&i) if i != u32::MAX => Ok(i as usize),
-            _ => Err(self.error(format!("unknown value reference {vr}"))),
+            ),
         }
     }
 }
 
+/// Every call forwards to the instance. Like [`crate::slave::FmiSlave`], an empty get or
+/// set of Reals, Integers or Booleans is not made at all.
 impl<M: Model> Slave for NativeSlave<M> {
     fn setup_experiment(
         &mut self,
@@ -135,120 +127,67 @@ impl<M: Model> Slave for NativeSlave<M> {
         start: f64,
         stop: Option<f64>,
     ) -> Status {
-        self.experiment = Experiment {
-            start_time: start,
-            stop_time: stop,
-            tolerance,
-        };
-        Ok(())
+        status(self.instance.setup_experiment(tolerance, start, stop))
     }
     fn enter_initialization_mode(&mut self) -> Status {
-        Ok(())
+        status(self.instance.enter_initialization_mode())
     }
     fn exit_initialization_mode(&mut self) -> Status {
-        let e = self.experiment;
-        self.model
-            .exit_initialization(&e)
-            .map_err(|e| self.error(format!("exit_initialization: {e}")))
+        status(self.instance.exit_initialization_mode())
     }
+    #[inline]
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
-        for (vr, out) in vrs.iter().zip(values) {
-            let v = &self.table.vars[self.var(*vr)?];
-            match &v.value {
-                Value::Real { lens, .. } => *out = *lens(&mut self.model, v.index),
-                _ => return Err(self.error(format!("value reference {vr} is not a Real"))),
-            }
+        if vrs.is_empty() {
+            return Ok(());
         }
-        Ok(())
+        status(self.instance.get_real(vrs, values))
     }
+    #[inline]
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
-        for (vr, out) in vrs.iter().zip(values) {
-            let v = &self.table.vars[self.var(*vr)?];
-            match &v.value {
-                Value::Integer { lens, .. } => *out = *lens(&mut self.model, v.index),
-                Value::Enumeration { get, .. } => *out = get(&mut self.model, v.index),
-                _ => return Err(self.error(format!("value reference {vr} is not an Integer"))),
-            }
+        if vrs.is_empty() {
+            return Ok(());
         }
-        Ok(())
+        status(self.instance.get_integer(vrs, values))
     }
+    #[inline]
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> Status {
-        for (vr, out) in vrs.iter().zip(values) {
-            let v = &self.table.vars[self.var(*vr)?];
-            match &v.value {
-                Value::Boolean { lens } => *out = i32::from(*lens(&mut self.model, v.index)),
-                _ => return Err(self.error(format!("value reference {vr} is not a Boolean"))),
-            }
+        if vrs.is_empty() {
+            return Ok(());
         }
-        Ok(())
+        status(self.instance.get_boolean(vrs, values))
     }
+    #[inline]
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        for (vr, x) in vrs.iter().zip(values) {
-            let v = &self.table.vars[self.var(*vr)?];
-            match &v.value {
-                Value::Real { lens, .. } => *lens(&mut self.model, v.index) = *x,
-                _ => return Err(self.error(format!("value reference {vr} is not a Real"))),
-            }
+        if vrs.is_empty() {
+            return Ok(());
         }
-        Ok(())
+        status(self.instance.set_real(vrs, values))
     }
+    #[inline]
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        for (vr, x) in vrs.iter().zip(values) {
-            let v = &self.table.vars[self.var(*vr)?];
-            match &v.value {
-                Value::Integer { lens, .. } => *lens(&mut self.model, v.index) = *x,
-                Value::Enumeration { set, .. } => set(&mut self.model, v.index, *x),
-                _ => return Err(self.error(format!("value reference {vr} is not an Integer"))),
-            }
+        if vrs.is_empty() {
+            return Ok(());
         }
-        Ok(())
+        status(self.instance.set_integer(vrs, values))
     }
+    #[inline]
     fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        for (vr, x) in vrs.iter().zip(values) {
-            let v = &self.table.vars[self.var(*vr)?];
-            match &v.value {
-                Value::Boolean { lens } => *lens(&mut self.model, v.index) = *x != 0,
-                _ => return Err(self.error(format!("value reference {vr} is not a Boolean"))),
-            }
+        if vrs.is_empty() {
+            return Ok(());
         }
-        Ok(())
+        status(self.instance.set_boolean(vrs, values))
     }
     fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Status {
-        for (vr, x) in vrs.iter().zip(values) {
-            let v = &self.table.vars[self.var(*vr)?];
-            match &v.value {
-                Value::String { lens } => *lens(&mut self.model, v.index) = x.clone(),
-                _ => return Err(self.error(format!("value reference {vr} is not a String"))),
-            }
-        }
-        Ok(())
+        status(self.instance.set_string(vrs, values))
     }
+    #[inline]
     fn do_step(&mut self, t: f64, h: f64) -> Status {
-        match self.model.do_step(t, h) {
-            Ok(()) => Ok(()),
-            Err(StepError::Discard(m) | StepError::Terminate(m)) => {
-                crate::fmu_log::push(
-                    &self.name,
-                    log::Level::Trace,
-                    format!("do_step({t}, {h}): {m}"),
-                );
-                Err(Failure::Discard)
-            }
-            Err(StepError::Error(m)) => Err(self.error(format!("do_step({t}, {h}): {m}"))),
-        }
+        status(self.instance.do_step(t, h))
     }
     fn terminate(&mut self) -> Status {
-        self.model.terminate();
-        Ok(())
+        status(self.instance.terminate())
     }
     fn reset(&mut self) -> Status {
-        let mut model = M::new();
-        match model.instantiated(self.resources.as_deref()) {
-            Ok(()) => {
-                self.model = model;
-                Ok(())
-            }
-            Err(e) => Err(self.error(format!("reset: {e}"))),
-        }
+        status(self.instance.reset())
     }
 }
