@@ -191,3 +191,26 @@ fn check_and_info_describe_without_running() {
     }
     assert!(!cosim(&["run"]).status.success());
 }
+
+/// `--native` on an FMU whose model `cosim` does not link (the example FMU: cosim links the
+/// two product models only) is an error naming the modelIdentifier and what is linked.
+#[test]
+fn native_mode_without_a_linked_model_is_a_clear_error() {
+    let dir = tempdir();
+    let path = write_scenario(dir.path(), "lag.toml", LAG);
+    let o = cosim(&[
+        "run",
+        path.to_str().unwrap(),
+        "--out",
+        dir.path().join("o").to_str().unwrap(),
+        "--native",
+    ]);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("no native model for modelIdentifier `FirstOrder`")
+            && e.contains("HybridController")
+            && e.contains("PandaEnvironment"),
+        "{e}"
+    );
+}

@@ -115,6 +115,10 @@ pub fn summary_fields<S: Serialize>(summary: &S) -> anyhow::Result<(Vec<String>,
         .from_reader(bytes.as_slice());
     let mut records = r.records();
     let header = records.next().transpose()?.unwrap_or_default();
+    // A struct without fields: csv writes one empty (quoted) header field and no row.
+    if header.len() == 1 && header[0].is_empty() {
+        return Ok((Vec::new(), Vec::new()));
+    }
     let row = records.next().transpose()?.unwrap_or_default();
     if header.len() != row.len() {
         anyhow::bail!(

@@ -1,6 +1,6 @@
 //! The master's view of one co-simulation slave: the FMI 2.0 calls it makes, with batched
 //! get/set by value reference. [`FmiSlave`] goes through the C ABI (the `fmi` crate);
-//! the native mode (`native.rs`) calls a Rust model directly.
+//! the native mode (`native.rs`) drives the linked model's own `fmi2_slave::Instance`.
 
 use anyhow::{Result, anyhow};
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
