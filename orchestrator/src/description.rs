@@ -6,28 +6,9 @@ use std::collections::HashMap;
 
 use anyhow::{Context, Result, bail};
 
-/// The attribute enums of a ScalarVariable, one definition shared with the exporter.
-pub use fmi2_slave::{Causality, Type as VarType, Variability};
-
-/// A `start` attribute, typed.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Start {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
-
-impl std::fmt::Display for Start {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Start::Real(x) => write!(f, "{x}"),
-            Start::Integer(i) => write!(f, "{i}"),
-            Start::Boolean(b) => write!(f, "{b}"),
-            Start::String(s) => write!(f, "{s:?}"),
-        }
-    }
-}
+/// The attribute enums of a ScalarVariable and the typed value of its `start`, one definition
+/// shared with the exporter.
+pub use fmi2_slave::{Causality, Scalar, Type as VarType, Variability};
 
 /// An enumeration type: items (name, value).
 #[derive(Clone, Debug, PartialEq)]
@@ -66,7 +47,7 @@ pub struct Variable {
     pub initial: Option<String>,
     pub unit: Option<String>,
     pub declared_type: Option<String>,
-    pub start: Option<Start>,
+    pub start: Option<Scalar>,
     pub description: String,
 }
 
@@ -254,18 +235,18 @@ impl ModelDescription {
             let start = match elem.attribute("start") {
                 None => None,
                 Some(s) => Some(match ty {
-                    VarType::Real => Start::Real(
+                    VarType::Real => Scalar::Real(
                         s.trim()
                             .parse()
                             .with_context(|| format!("{what}: start=\"{s}\""))?,
                     ),
-                    VarType::Integer | VarType::Enumeration => Start::Integer(
+                    VarType::Integer | VarType::Enumeration => Scalar::Integer(
                         s.trim()
                             .parse()
                             .with_context(|| format!("{what}: start=\"{s}\""))?,
                     ),
-                    VarType::Boolean => Start::Boolean(matches!(s.trim(), "true" | "1")),
-                    VarType::String => Start::String(s.to_string()),
+                    VarType::Boolean => Scalar::Boolean(matches!(s.trim(), "true" | "1")),
+                    VarType::String => Scalar::String(s.to_string()),
                 }),
             };
             if ty == VarType::Enumeration {
@@ -394,7 +375,7 @@ mod tests {
         assert_eq!(u.variability, Variability::Continuous);
         let m = md.variable("mode").unwrap();
         assert_eq!(md.enum_type(m).unwrap().value_of("b"), Some(2));
-        assert_eq!(m.start, Some(Start::Integer(2)));
+        assert_eq!(m.start, Some(Scalar::Integer(2)));
         assert!(ModelDescription::settable_start(md.variable("y").unwrap()).is_err());
     }
 }

@@ -68,7 +68,7 @@ pub fn describe(fmu: &Fmu) -> String {
             (t, _) => t.name().to_string(),
         };
         let start = match (&v.start, md.enum_type(v)) {
-            (Some(crate::description::Start::Integer(i)), Some(e)) => {
+            (Some(crate::description::Scalar::Integer(i)), Some(e)) => {
                 format!("{} ({i})", e.item_of(*i).unwrap_or("?"))
             }
             (Some(x), _) => x.to_string(),

@@ -14,7 +14,8 @@ use std::time::Instant;
 
 use anyhow::{Result, anyhow, bail};
 
-use crate::plan::{Kind, Plan, Side, Slot, Value};
+use crate::description::Scalar;
+use crate::plan::{Kind, Plan, Side, Slot};
 use crate::recorder::Recorder;
 use crate::slave::{Failure, Slave, Status};
 use crate::sources::Signal;
@@ -347,19 +348,19 @@ fn initialize(plan: &Plan, slaves: &mut [Box<dyn Slave>], rt: &mut Runtime) -> R
         let (mut sv, mut st) = (Vec::new(), Vec::new());
         for sv_ in &inst.starts {
             match &sv_.value {
-                Value::Real(x) => {
+                Scalar::Real(x) => {
                     rv.push(sv_.vr);
                     r.push(*x);
                 }
-                Value::Integer(x) => {
+                Scalar::Integer(x) => {
                     iv.push(sv_.vr);
                     n.push(*x);
                 }
-                Value::Boolean(x) => {
+                Scalar::Boolean(x) => {
                     bv.push(sv_.vr);
                     b.push(i32::from(*x));
                 }
-                Value::String(x) => {
+                Scalar::String(x) => {
                     sv.push(sv_.vr);
                     st.push(x.clone());
                 }

@@ -31,8 +31,8 @@ use std::collections::HashMap;
 
 use serde_json::{Value as Json, json};
 
-use crate::description::{Causality, Start};
-use crate::plan::{Plan, PlannedInstance, Value};
+use crate::description::{Causality, Scalar};
+use crate::plan::{Plan, PlannedInstance};
 
 fn output(inst: &PlannedInstance, name: &str) -> bool {
     inst.fmu
@@ -131,7 +131,7 @@ impl Signals {
                 .iter()
                 .find(|s| s.name == "tau.rate_max")
                 .and_then(|s| {
-                    if let Value::Real(x) = s.value {
+                    if let Scalar::Real(x) = s.value {
                         Some(x)
                     } else {
                         None
@@ -144,7 +144,7 @@ impl Signals {
                         .variable("tau.rate_max")
                         .and_then(|v| v.start.clone())
                     {
-                        Some(Start::Real(x)) => Some(x),
+                        Some(Scalar::Real(x)) => Some(x),
                         _ => None,
                     }
                 });

@@ -10,7 +10,7 @@ use std::sync::Arc;
 use anyhow::{Result, bail};
 use toml::Value as Toml;
 
-use crate::description::{Causality, ModelDescription, VarType, Variable};
+use crate::description::{Causality, ModelDescription, Scalar, VarType, Variable};
 use crate::fmu::Fmu;
 use crate::names::{VarRef, parse_connection, split_elements};
 use crate::scenario::{Scenario, SourceSpec, flatten};
@@ -83,23 +83,13 @@ impl IoSet {
     }
 }
 
-/// A typed value set on an FMU.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
-
-impl Value {
-    pub fn to_json(&self) -> serde_json::Value {
-        match self {
-            Value::Real(x) => serde_json::json!(x),
-            Value::Integer(i) => serde_json::json!(i),
-            Value::Boolean(b) => serde_json::json!(b),
-            Value::String(s) => serde_json::json!(s),
-        }
+/// A typed value as run.json writes it.
+pub fn to_json(value: &Scalar) -> serde_json::Value {
+    match value {
+        Scalar::Real(x) => serde_json::json!(x),
+        Scalar::Integer(i) => serde_json::json!(i),
+        Scalar::Boolean(b) => serde_json::json!(b),
+        Scalar::String(s) => serde_json::json!(s),
     }
 }
 
@@ -107,7 +97,7 @@ impl Value {
 pub struct StartValue {
     pub name: String,
     pub vr: u32,
-    pub value: Value,
+    pub value: Scalar,
 }
 
 #[derive(Debug)]
@@ -253,21 +243,21 @@ fn units_match(a: &ModelDescription, ua: &str, b: &ModelDescription, ub: &str) -
 }
 
 /// Converts a TOML value to the typed value of `v`.
-pub fn typed_value(md: &ModelDescription, v: &Variable, value: &Toml) -> Result<Value, String> {
+pub fn typed_value(md: &ModelDescription, v: &Variable, value: &Toml) -> Result<Scalar, String> {
     let got = value.type_str();
     match (v.ty, value) {
-        (VarType::Real, Toml::Float(x)) => Ok(Value::Real(*x)),
-        (VarType::Real, Toml::Integer(i)) => Ok(Value::Real(*i as f64)),
+        (VarType::Real, Toml::Float(x)) => Ok(Scalar::Real(*x)),
+        (VarType::Real, Toml::Integer(i)) => Ok(Scalar::Real(*i as f64)),
         (VarType::Integer, Toml::Integer(i)) => i32::try_from(*i)
-            .map(Value::Integer)
+            .map(Scalar::Integer)
             .map_err(|_| format!("{i} does not fit an fmi2Integer")),
-        (VarType::Boolean, Toml::Boolean(b)) => Ok(Value::Boolean(*b)),
-        (VarType::String, Toml::String(s)) => Ok(Value::String(s.clone())),
+        (VarType::Boolean, Toml::Boolean(b)) => Ok(Scalar::Boolean(*b)),
+        (VarType::String, Toml::String(s)) => Ok(Scalar::String(s.clone())),
         (VarType::Enumeration, Toml::String(item)) => {
             let e = md
                 .enum_type(v)
                 .expect("checked when parsing the description");
-            e.value_of(item).map(Value::Integer).ok_or_else(|| {
+            e.value_of(item).map(Scalar::Integer).ok_or_else(|| {
                 format!(
                     "`{item}` is not an item of enumeration {} (items: {})",
                     e.name,
@@ -282,7 +272,7 @@ pub fn typed_value(md: &ModelDescription, v: &Variable, value: &Toml) -> Result<
             i32::try_from(*i)
                 .ok()
                 .filter(|i| e.item_of(*i).is_some())
-                .map(Value::Integer)
+                .map(Scalar::Integer)
                 .ok_or_else(|| {
                     format!(
                         "{i} is not a value of enumeration {} (items: {})",
@@ -763,10 +753,10 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                 let mut values = Vec::new();
                 for ((i, v), item) in t.iter().zip(&items) {
                     match typed_value(&instances[*i].fmu.description, v, item) {
-                        Ok(Value::Real(x)) => values.push(x),
-                        Ok(Value::Integer(k)) => values.push(f64::from(k)),
-                        Ok(Value::Boolean(b)) => values.push(if b { 1.0 } else { 0.0 }),
-                        Ok(Value::String(_)) => unreachable!("strings rejected above"),
+                        Ok(Scalar::Real(x)) => values.push(x),
+                        Ok(Scalar::Integer(k)) => values.push(f64::from(k)),
+                        Ok(Scalar::Boolean(b)) => values.push(if b { 1.0 } else { 0.0 }),
+                        Ok(Scalar::String(_)) => unreachable!("strings rejected above"),
                         Err(e) => p.push(format!("{what}: value: {e}")),
                     }
                 }

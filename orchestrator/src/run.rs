@@ -33,7 +33,7 @@ pub fn run_json(plan: &Plan) -> Json {
             let starts: Map<String, Json> = i
                 .starts
                 .iter()
-                .map(|s| (s.name.clone(), s.value.to_json()))
+                .map(|s| (s.name.clone(), crate::plan::to_json(&s.value)))
                 .collect();
             json!({
                 "name": i.name,

@@ -70,6 +70,7 @@ pub mod logging;
 mod model;
 #[cfg(feature = "pack")]
 pub mod pack;
+mod scalar;
 pub mod state;
 mod variables;
 mod xml;
@@ -77,6 +78,7 @@ mod xml;
 pub use codec::EnumCodec;
 pub use html::documentation;
 pub use model::{DefaultExperiment, Experiment, Model, ModelError, StepError};
+pub use scalar::Scalar;
 pub use variables::{
     Causality, EnumType, FmiEnum, Initial, Table, Type, Unit, Value, Variability, Variable, Vars,
     units,

@@ -282,7 +282,7 @@ fn modes(s: &Scenario, fmu: &Fmu, values: &[(String, Toml)]) -> Vec<(String, Str
                     .and_then(|v| {
                         let ty = fmu.description.enum_type(v)?;
                         match v.start.as_ref()? {
-                            crate::description::Start::Integer(i) => {
+                            crate::description::Scalar::Integer(i) => {
                                 ty.item_of(*i).map(str::to_string)
                             }
                             _ => None,

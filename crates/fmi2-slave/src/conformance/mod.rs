@@ -114,36 +114,8 @@ pub fn built_fmu(model_identifier: &str) -> PathBuf {
     path
 }
 
-/// A value to set, by type.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Scalar {
-    Real(f64),
-    /// Integer or Enumeration.
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
-
-impl From<f64> for Scalar {
-    fn from(x: f64) -> Self {
-        Scalar::Real(x)
-    }
-}
-impl From<i32> for Scalar {
-    fn from(x: i32) -> Self {
-        Scalar::Integer(x)
-    }
-}
-impl From<bool> for Scalar {
-    fn from(x: bool) -> Self {
-        Scalar::Boolean(x)
-    }
-}
-impl From<&str> for Scalar {
-    fn from(x: &str) -> Self {
-        Scalar::String(x.to_string())
-    }
-}
+/// A value to set, by type (the crate's [`Scalar`](crate::Scalar)).
+pub use crate::Scalar;
 
 /// A built FMU of model `M`, loaded through its C ABI, with `M`'s variable table to pick
 /// value references from.
