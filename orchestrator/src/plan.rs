@@ -13,7 +13,7 @@ use toml::Value as Toml;
 use crate::description::{Causality, ModelDescription, Scalar, VarType, Variable};
 use crate::fmu::Fmu;
 use crate::names::{VarRef, parse_connection, split_elements};
-use crate::scenario::{Scenario, SourceSpec, flatten};
+use crate::scenario::{Interpolation, Scenario, SourceSpec, Waypoint, flatten};
 use crate::sources::{MinimumJerk, Signal, TableSignal};
 
 /// The exchange buffers are grouped by FMI base type (one batched get/set call per type).
@@ -230,6 +230,19 @@ impl Problems {
     fn push(&mut self, e: impl Into<String>) {
         self.0.push(e.into());
     }
+
+    /// Fails with every problem of `scenario`, if there is any.
+    fn finish(self, scenario: &Scenario) -> Result<()> {
+        if self.0.is_empty() {
+            return Ok(());
+        }
+        let n = self.0.len();
+        bail!(
+            "{}: {n} problem(s):\n  - {}",
+            scenario.path.display(),
+            self.0.join("\n  - ")
+        );
+    }
 }
 
 fn units_match(a: &ModelDescription, ua: &str, b: &ModelDescription, ub: &str) -> bool {
@@ -324,13 +337,51 @@ fn expand_start(
 }
 
 /// Builds the plan of `scenario` with `overrides` (`"instance.variable" = value`, from a
-/// sweep) applied over the instances' start values.
+/// sweep) applied over the instances' start values. Every step adds the problems it finds;
+/// the build fails with all of them at the end.
 pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)]) -> Result<Plan> {
     let mut p = Problems::default();
     let mut warnings = Vec::new();
-    let file = scenario.path.display().to_string();
+    let grid = time_grid(scenario, &mut p);
+    let mut instances = instances(scenario, fmus, grid.step, &mut p, &mut warnings);
+    let given_start = start_values(scenario, overrides, &mut instances, &mut p);
+    let mut driven = Drivers::new();
+    let links = connections(scenario, &mut instances, &mut driven, &mut p);
+    let sources = sources(scenario, &mut instances, &mut driven, &mut p);
+    undriven_inputs(&instances, &driven, &given_start, &mut warnings);
+    let columns = recorded_columns(scenario, &mut instances, &links, &sources, &mut p);
+    let probes = metric_probes(&mut instances);
+    p.finish(scenario)?;
+    Ok(Plan {
+        start: grid.start,
+        stop: grid.stop,
+        step: grid.step,
+        steps: grid.steps,
+        tolerance: scenario.tolerance,
+        output: scenario.output.clone(),
+        instances,
+        links,
+        sources,
+        columns,
+        probes,
+        warnings,
+    })
+}
 
-    // --- time grid
+/// The inputs driven so far (by instance and value reference), with the key of what drives
+/// them (`connections[2]`, `sources[1]`).
+type Drivers = HashMap<(usize, u32), String>;
+
+struct Grid {
+    start: f64,
+    stop: f64,
+    step: f64,
+    steps: u64,
+}
+
+/// `start`, `stop`, `step`: a positive step and a whole number of steps.
+fn time_grid(scenario: &Scenario, p: &mut Problems) -> Grid {
+    let file = scenario.path.display();
     let (start, stop, step) = (scenario.start, scenario.stop, scenario.step);
     let mut steps = 0;
     if !(step > 0.0 && step.is_finite()) {
@@ -349,8 +400,23 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
         }
         steps = n as u64;
     }
+    Grid {
+        start,
+        stop,
+        step,
+        steps,
+    }
+}
 
-    // --- instances
+/// `[[instances]]`: names (non-empty, no dot, unique), the step against each FMU's
+/// DefaultExperiment, FMUs that can be instantiated only once per process.
+fn instances(
+    scenario: &Scenario,
+    fmus: &[Arc<Fmu>],
+    step: f64,
+    p: &mut Problems,
+    warnings: &mut Vec<String>,
+) -> Vec<PlannedInstance> {
     let mut names = HashSet::new();
     let mut instances = Vec::new();
     for (i, (spec, fmu)) in scenario.instances.iter().zip(fmus).enumerate() {
@@ -391,7 +457,7 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
         });
     }
     if instances.is_empty() {
-        p.push(format!("{file}: no [[instances]]"));
+        p.push(format!("{}: no [[instances]]", scenario.path.display()));
     }
     for (i, inst) in instances.iter().enumerate() {
         let once = inst
@@ -412,75 +478,93 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
             ));
         }
     }
+    instances
+}
 
-    // --- start values (scenario, then sweep overrides)
-    let mut given_start: HashSet<(usize, u32)> = HashSet::new();
-    let mut apply_start = |instances: &mut Vec<PlannedInstance>,
-                           p: &mut Problems,
-                           i: usize,
-                           key: &str,
-                           value: &Toml,
-                           what: &str| {
-        let fmu = instances[i].fmu.clone();
-        let md = &fmu.description;
-        let pairs = match expand_start(md, key, value) {
-            Ok(x) => x,
-            Err(e) => return p.push(format!("{what}: {e}")),
-        };
-        for (name, v) in pairs {
-            let var = md.variable(&name).expect("expanded names exist");
-            if let Err(why) = ModelDescription::settable_start(var) {
-                p.push(format!(
-                    "{what}: `{name}` cannot be given a start value: {why}"
-                ));
-                continue;
-            }
-            match typed_value(md, var, &v) {
-                Ok(value) => {
-                    given_start.insert((i, var.vr));
-                    let starts = &mut instances[i].starts;
-                    match starts.iter_mut().find(|s| s.vr == var.vr) {
-                        Some(s) => s.value = value,
-                        None => starts.push(StartValue {
-                            name,
-                            vr: var.vr,
-                            value,
-                        }),
-                    }
-                }
-                Err(e) => p.push(format!("{what}: {e}")),
-            }
-        }
-    };
+/// The start values: each instance's `start` table, then the sweep's `overrides` over them.
+/// Returns the (instance, value reference) pairs that got one.
+fn start_values(
+    scenario: &Scenario,
+    overrides: &[(String, Toml)],
+    instances: &mut [PlannedInstance],
+    p: &mut Problems,
+) -> HashSet<(usize, u32)> {
+    let mut given = HashSet::new();
     for (i, spec) in scenario.instances.iter().enumerate() {
         if i >= instances.len() {
             break;
         }
         for (key, value) in flatten(&spec.start) {
             let what = format!("instances[{}] (`{}`).start.\"{key}\"", i + 1, spec.name);
-            apply_start(&mut instances, &mut p, i, &key, &value, &what);
+            start_value(&mut instances[i], &mut given, i, &key, &value, &what, p);
         }
     }
     for (key, value) in overrides {
         let what = format!("sweep.\"{key}\"");
         match VarRef::parse(key) {
             Err(e) => p.push(format!("{what}: {e}")),
-            Ok(r) => match find_instance(&instances, &r.instance) {
+            Ok(r) => match find_instance(instances, &r.instance) {
                 None => p.push(format!("{what}: no instance `{}`", r.instance)),
                 Some(i) => {
-                    let local = key
-                        .split_once('.')
-                        .map(|x| x.1)
-                        .unwrap_or_default()
-                        .to_string();
-                    apply_start(&mut instances, &mut p, i, &local, value, &what);
+                    let local = key.split_once('.').map(|x| x.1).unwrap_or_default();
+                    start_value(&mut instances[i], &mut given, i, local, value, &what, p);
                 }
             },
         }
     }
+    given
+}
 
-    // --- connections
-    let mut driven: HashMap<(usize, u32), String> = HashMap::new();
+/// One start-value key (`k`, `q[1..3]`, ...) of instance `i`: settable, well typed; a later
+/// value for the same variable replaces an earlier one.
+fn start_value(
+    instance: &mut PlannedInstance,
+    given: &mut HashSet<(usize, u32)>,
+    i: usize,
+    key: &str,
+    value: &Toml,
+    what: &str,
+    p: &mut Problems,
+) {
+    let md = &instance.fmu.description;
+    let pairs = match expand_start(md, key, value) {
+        Ok(x) => x,
+        Err(e) => return p.push(format!("{what}: {e}")),
+    };
+    for (name, v) in pairs {
+        let var = md.variable(&name).expect("expanded names exist");
+        if let Err(why) = ModelDescription::settable_start(var) {
+            p.push(format!(
+                "{what}: `{name}` cannot be given a start value: {why}"
+            ));
+            continue;
+        }
+        match typed_value(md, var, &v) {
+            Ok(value) => {
+                given.insert((i, var.vr));
+                let starts = &mut instance.starts;
+                match starts.iter_mut().find(|s| s.vr == var.vr) {
+                    Some(s) => s.value = value,
+                    None => starts.push(StartValue {
+                        name,
+                        vr: var.vr,
+                        value,
+                    }),
+                }
+            }
+            Err(e) => p.push(format!("{what}: {e}")),
+        }
+    }
+}
+
+/// `connections`: output -> input, element by element, with matching types, enumeration
+/// items and units, each input driven once.
+fn connections(
+    scenario: &Scenario,
+    instances: &mut [PlannedInstance],
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Vec<Link> {
     let mut links = Vec::new();
     for (c, conn) in scenario.connections.iter().enumerate() {
         let what = format!(
@@ -496,7 +580,7 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                 continue;
             }
         };
-        let (a, b) = match (resolve(&instances, &from), resolve(&instances, &to)) {
+        let (a, b) = match (resolve(instances, &from), resolve(instances, &to)) {
             (Ok(a), Ok(b)) => (a, b),
             (ra, rb) => {
                 for e in [ra.err(), rb.err()].into_iter().flatten() {
@@ -514,11 +598,8 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
             ));
             continue;
         }
-        let (mda, mdb) = (
-            &instances[ia].fmu.description,
-            &instances[ib].fmu.description,
-        );
-        let (mda, mdb) = (mda.clone(), mdb.clone());
+        let (fa, fb) = (instances[ia].fmu.clone(), instances[ib].fmu.clone());
+        let (mda, mdb) = (&fa.description, &fb.description);
         for (x, y) in va.iter().zip(&vb) {
             let (xn, yn) = (
                 format!("{}.{}", from.instance, x.name),
@@ -566,7 +647,7 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                 }
             }
             if let (Some(ua), Some(ub)) = (&x.unit, &y.unit)
-                && !units_match(&mda, ua, &mdb, ub)
+                && !units_match(mda, ua, mdb, ub)
             {
                 p.push(format!(
                     "{what}: unit mismatch: `{xn}` is in {ua}, `{yn}` is in {ub}"
@@ -598,235 +679,62 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
             });
         }
     }
+    links
+}
 
-    // --- sources
+/// What a source resolves to: the signal, its targets in the order of its values, and the
+/// `relative_to` variables of a minimum-jerk source.
+struct Resolved {
+    signal: Signal,
+    targets: Vec<(usize, Variable)>,
+    relative_to: Vec<(usize, u32)>,
+}
+
+/// `sources`: each kind checked and resolved, its targets given write slots.
+fn sources(
+    scenario: &Scenario,
+    instances: &mut [PlannedInstance],
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Vec<PlannedSource> {
     let mut sources = Vec::new();
     for (s, spec) in scenario.sources.iter().enumerate() {
-        let what = format!("sources[{}] ({})", s + 1, scenario.at(spec));
-        // Resolves `field` = reference to input targets.
-        let mut targets = |field: &str,
-                           text: &str,
-                           real_only: bool,
-                           p: &mut Problems|
-         -> Option<Vec<(usize, Variable)>> {
-            let r = VarRef::parse(text)
-                .map_err(|e| p.push(format!("{what}: {field}: {e}")))
-                .ok()?;
-            let (i, vars) = resolve(&instances, &r)
-                .map_err(|e| p.push(format!("{what}: {field} = \"{text}\": {e}")))
-                .ok()?;
-            let mut ok = true;
-            for v in &vars {
-                let n = format!("{}.{}", r.instance, v.name);
-                if v.causality != Causality::Input {
-                    p.push(format!(
-                        "{what}: {field}: `{n}` is an {}; a source drives inputs",
-                        v.causality.name()
-                    ));
-                    ok = false;
-                } else if real_only && v.ty != VarType::Real {
-                    p.push(format!(
-                        "{what}: {field}: `{n}` is {}; this source produces Real values",
-                        v.ty.name()
-                    ));
-                    ok = false;
-                } else if v.ty == VarType::String {
-                    p.push(format!(
-                        "{what}: {field}: `{n}` is a String; sources cannot drive strings"
-                    ));
-                    ok = false;
-                } else if let Some(prev) = driven.get(&(i, v.vr)) {
-                    p.push(format!(
-                        "{what}: {field}: the input `{n}` is driven twice (also by {prev})"
-                    ));
-                    ok = false;
-                } else {
-                    driven.insert((i, v.vr), format!("sources[{}]", s + 1));
-                }
-            }
-            ok.then(|| vars.into_iter().map(|v| (i, v)).collect())
+        let cx = SourceCx {
+            what: format!("sources[{}] ({})", s + 1, scenario.at(spec)),
+            key: format!("sources[{}]", s + 1),
+            instances,
         };
-        let mut all_targets: Vec<(usize, Variable)> = Vec::new();
-        let mut relative_to = Vec::new();
-        let signal = match spec.get_ref() {
+        let resolved = match spec.get_ref() {
             SourceSpec::MinimumJerk {
                 position,
                 velocity,
                 acceleration,
-                relative_to: rel,
+                relative_to,
                 waypoints,
-            } => {
-                let pos = targets("position", position, true, &mut p);
-                let vel = velocity
-                    .as_ref()
-                    .map(|v| targets("velocity", v, true, &mut p));
-                let acc = acceleration
-                    .as_ref()
-                    .map(|v| targets("acceleration", v, true, &mut p));
-                let Some(pos) = pos else { continue };
-                let n = pos.len();
-                let mut bad = false;
-                for (field, t) in [("velocity", &vel), ("acceleration", &acc)] {
-                    match t {
-                        Some(None) => bad = true,
-                        Some(Some(t)) if t.len() != n => {
-                            p.push(format!(
-                                "{what}: {field} has {} elements, position has {n}",
-                                t.len()
-                            ));
-                            bad = true;
-                        }
-                        _ => {}
-                    }
-                }
-                let profile = MinimumJerk::new(
-                    waypoints.iter().map(|w| w.t).collect(),
-                    waypoints.iter().map(|w| w.pose.clone()).collect(),
-                );
-                let profile = match profile {
-                    Ok(pr) if pr.dim() != n => {
-                        p.push(format!(
-                            "{what}: waypoints have {} pose elements, position has {n}",
-                            pr.dim()
-                        ));
-                        continue;
-                    }
-                    Ok(pr) => pr,
-                    Err(e) => {
-                        p.push(format!("{what}: waypoints: {e}"));
-                        continue;
-                    }
-                };
-                if let Some(rel) = rel {
-                    match VarRef::parse(rel).and_then(|r| resolve(&instances, &r)) {
-                        Err(e) => p.push(format!("{what}: relative_to = \"{rel}\": {e}")),
-                        Ok((_, vars)) if vars.len() != n => p.push(format!(
-                            "{what}: relative_to = \"{rel}\" has {} elements, position has {n}",
-                            vars.len()
-                        )),
-                        Ok((i, vars)) => {
-                            for v in vars {
-                                if v.ty != VarType::Real {
-                                    p.push(format!(
-                                        "{what}: relative_to: `{}` is not a Real",
-                                        v.name
-                                    ));
-                                }
-                                relative_to.push((i, v.vr));
-                            }
-                        }
-                    }
-                }
-                if bad {
-                    continue;
-                }
-                all_targets.extend(pos);
-                let (hv, ha) = (matches!(vel, Some(Some(_))), matches!(acc, Some(Some(_))));
-                if let Some(Some(v)) = vel {
-                    all_targets.extend(v);
-                }
-                if let Some(Some(a)) = acc {
-                    all_targets.extend(a);
-                }
-                Signal::MinimumJerk {
-                    profile,
-                    velocity: hv,
-                    acceleration: ha,
-                }
-            }
+            } => minimum_jerk_source(
+                &cx,
+                position,
+                velocity.as_deref(),
+                acceleration.as_deref(),
+                relative_to.as_deref(),
+                waypoints,
+                driven,
+                p,
+            ),
             SourceSpec::Constant { target, value } => {
-                let Some(t) = targets("target", target, false, &mut p) else {
-                    continue;
-                };
-                let items: Vec<Toml> = match value {
-                    Toml::Array(a) if a.len() == t.len() => a.clone(),
-                    Toml::Array(a) => {
-                        p.push(format!(
-                            "{what}: value has {} elements, target has {}",
-                            a.len(),
-                            t.len()
-                        ));
-                        continue;
-                    }
-                    v => vec![v.clone(); t.len()],
-                };
-                let mut values = Vec::new();
-                for ((i, v), item) in t.iter().zip(&items) {
-                    match typed_value(&instances[*i].fmu.description, v, item) {
-                        Ok(Scalar::Real(x)) => values.push(x),
-                        Ok(Scalar::Integer(k)) => values.push(f64::from(k)),
-                        Ok(Scalar::Boolean(b)) => values.push(if b { 1.0 } else { 0.0 }),
-                        Ok(Scalar::String(_)) => unreachable!("strings rejected above"),
-                        Err(e) => p.push(format!("{what}: value: {e}")),
-                    }
-                }
-                all_targets.extend(t);
-                Signal::Constant(values)
+                constant_source(&cx, target, value, driven, p)
             }
             SourceSpec::Table {
                 target,
                 time,
                 values,
                 interpolation,
-            } => {
-                let Some(t) = targets("target", target, true, &mut p) else {
-                    continue;
-                };
-                if time.is_empty() || time.len() != values.len() {
-                    p.push(format!("{what}: `time` and `values` need the same, non-zero number of entries ({} and {})", time.len(), values.len()));
-                    continue;
-                }
-                if let Some(k) = time
-                    .windows(2)
-                    .position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
-                {
-                    p.push(format!(
-                        "{what}: `time` must increase ({} then {})",
-                        time[k],
-                        time[k + 1]
-                    ));
-                    continue;
-                }
-                let mut rows = Vec::new();
-                for (k, v) in values.iter().enumerate() {
-                    let row: Option<Vec<f64>> = match v {
-                        Toml::Array(a) => a
-                            .iter()
-                            .map(|x| x.as_float().or(x.as_integer().map(|i| i as f64)))
-                            .collect(),
-                        x => x
-                            .as_float()
-                            .or(x.as_integer().map(|i| i as f64))
-                            .map(|x| vec![x]),
-                    };
-                    match row {
-                        Some(r) if r.len() == t.len() => rows.push(r),
-                        Some(r) => p.push(format!(
-                            "{what}: values[{}] has {} numbers, target has {} elements",
-                            k + 1,
-                            r.len(),
-                            t.len()
-                        )),
-                        None => p.push(format!(
-                            "{what}: values[{}] is not a number or an array of numbers",
-                            k + 1
-                        )),
-                    }
-                }
-                if rows.len() != values.len() {
-                    continue;
-                }
-                all_targets.extend(t);
-                Signal::Table(TableSignal {
-                    time: time.clone(),
-                    rows,
-                    interpolation: *interpolation,
-                })
-            }
+            } => table_source(&cx, target, time, values, *interpolation, driven, p),
         };
+        let Some(r) = resolved else { continue };
         let mut slots = Vec::new();
         let mut target_names = Vec::new();
-        for (i, v) in &all_targets {
+        for (i, v) in &r.targets {
             let kind = Kind::of(v.ty).expect("strings rejected");
             let index = instances[*i].writes.slot(kind, v.vr, &v.name);
             slots.push(Slot {
@@ -837,14 +745,279 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
             target_names.push(format!("{}.{}", instances[*i].name, v.name));
         }
         sources.push(PlannedSource {
-            signal,
+            signal: r.signal,
             targets: slots,
             target_names,
-            relative_to,
+            relative_to: r.relative_to,
         });
     }
+    sources
+}
 
-    // --- inputs left undriven: a warning (the FMU's start value or the scenario's is used)
+/// The context of one source: its key for messages and the instances.
+struct SourceCx<'a> {
+    /// `sources[k] (file:line)`, prefixing messages.
+    what: String,
+    /// `sources[k]`, naming the driver of an input.
+    key: String,
+    instances: &'a [PlannedInstance],
+}
+
+/// Resolves the reference `text` of `field` to the targets of a source: inputs not yet
+/// driven, of a type the source produces (Real only with `real_only`; never String).
+fn source_targets(
+    cx: &SourceCx,
+    field: &str,
+    text: &str,
+    real_only: bool,
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Option<Vec<(usize, Variable)>> {
+    let what = &cx.what;
+    let r = VarRef::parse(text)
+        .map_err(|e| p.push(format!("{what}: {field}: {e}")))
+        .ok()?;
+    let (i, vars) = resolve(cx.instances, &r)
+        .map_err(|e| p.push(format!("{what}: {field} = \"{text}\": {e}")))
+        .ok()?;
+    let mut ok = true;
+    for v in &vars {
+        let n = format!("{}.{}", r.instance, v.name);
+        if v.causality != Causality::Input {
+            p.push(format!(
+                "{what}: {field}: `{n}` is an {}; a source drives inputs",
+                v.causality.name()
+            ));
+            ok = false;
+        } else if real_only && v.ty != VarType::Real {
+            p.push(format!(
+                "{what}: {field}: `{n}` is {}; this source produces Real values",
+                v.ty.name()
+            ));
+            ok = false;
+        } else if v.ty == VarType::String {
+            p.push(format!(
+                "{what}: {field}: `{n}` is a String; sources cannot drive strings"
+            ));
+            ok = false;
+        } else if let Some(prev) = driven.get(&(i, v.vr)) {
+            p.push(format!(
+                "{what}: {field}: the input `{n}` is driven twice (also by {prev})"
+            ));
+            ok = false;
+        } else {
+            driven.insert((i, v.vr), cx.key.clone());
+        }
+    }
+    ok.then(|| vars.into_iter().map(|v| (i, v)).collect())
+}
+
+/// `type = "minimum_jerk"`: position (and optional velocity and acceleration) targets of the
+/// same length as the waypoints' poses, an optional `relative_to` of Reals of that length.
+#[allow(clippy::too_many_arguments)]
+fn minimum_jerk_source(
+    cx: &SourceCx,
+    position: &str,
+    velocity: Option<&str>,
+    acceleration: Option<&str>,
+    relative_to: Option<&str>,
+    waypoints: &[Waypoint],
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Option<Resolved> {
+    let what = &cx.what;
+    let pos = source_targets(cx, "position", position, true, driven, p);
+    let vel = velocity.map(|v| source_targets(cx, "velocity", v, true, driven, p));
+    let acc = acceleration.map(|v| source_targets(cx, "acceleration", v, true, driven, p));
+    let pos = pos?;
+    let n = pos.len();
+    let mut bad = false;
+    for (field, t) in [("velocity", &vel), ("acceleration", &acc)] {
+        match t {
+            Some(None) => bad = true,
+            Some(Some(t)) if t.len() != n => {
+                p.push(format!(
+                    "{what}: {field} has {} elements, position has {n}",
+                    t.len()
+                ));
+                bad = true;
+            }
+            _ => {}
+        }
+    }
+    let profile = MinimumJerk::new(
+        waypoints.iter().map(|w| w.t).collect(),
+        waypoints.iter().map(|w| w.pose.clone()).collect(),
+    );
+    let profile = match profile {
+        Ok(pr) if pr.dim() != n => {
+            p.push(format!(
+                "{what}: waypoints have {} pose elements, position has {n}",
+                pr.dim()
+            ));
+            return None;
+        }
+        Ok(pr) => pr,
+        Err(e) => {
+            p.push(format!("{what}: waypoints: {e}"));
+            return None;
+        }
+    };
+    let mut offsets = Vec::new();
+    if let Some(rel) = relative_to {
+        match VarRef::parse(rel).and_then(|r| resolve(cx.instances, &r)) {
+            Err(e) => p.push(format!("{what}: relative_to = \"{rel}\": {e}")),
+            Ok((_, vars)) if vars.len() != n => p.push(format!(
+                "{what}: relative_to = \"{rel}\" has {} elements, position has {n}",
+                vars.len()
+            )),
+            Ok((i, vars)) => {
+                for v in vars {
+                    if v.ty != VarType::Real {
+                        p.push(format!("{what}: relative_to: `{}` is not a Real", v.name));
+                    }
+                    offsets.push((i, v.vr));
+                }
+            }
+        }
+    }
+    if bad {
+        return None;
+    }
+    let (velocity, acceleration) = (matches!(vel, Some(Some(_))), matches!(acc, Some(Some(_))));
+    let mut targets = pos;
+    targets.extend(vel.flatten().into_iter().flatten());
+    targets.extend(acc.flatten().into_iter().flatten());
+    Some(Resolved {
+        signal: Signal::MinimumJerk {
+            profile,
+            velocity,
+            acceleration,
+        },
+        targets,
+        relative_to: offsets,
+    })
+}
+
+/// `type = "constant"`: one value for every target element, or one per element, each of the
+/// element's type.
+fn constant_source(
+    cx: &SourceCx,
+    target: &str,
+    value: &Toml,
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Option<Resolved> {
+    let what = &cx.what;
+    let t = source_targets(cx, "target", target, false, driven, p)?;
+    let items: Vec<Toml> = match value {
+        Toml::Array(a) if a.len() == t.len() => a.clone(),
+        Toml::Array(a) => {
+            p.push(format!(
+                "{what}: value has {} elements, target has {}",
+                a.len(),
+                t.len()
+            ));
+            return None;
+        }
+        v => vec![v.clone(); t.len()],
+    };
+    let mut values = Vec::new();
+    for ((i, v), item) in t.iter().zip(&items) {
+        match typed_value(&cx.instances[*i].fmu.description, v, item) {
+            Ok(Scalar::Real(x)) => values.push(x),
+            Ok(Scalar::Integer(k)) => values.push(f64::from(k)),
+            Ok(Scalar::Boolean(b)) => values.push(if b { 1.0 } else { 0.0 }),
+            Ok(Scalar::String(_)) => unreachable!("strings rejected above"),
+            Err(e) => p.push(format!("{what}: value: {e}")),
+        }
+    }
+    Some(Resolved {
+        signal: Signal::Constant(values),
+        targets: t,
+        relative_to: Vec::new(),
+    })
+}
+
+/// `type = "table"`: increasing times, one number (or one array of target width) per time.
+fn table_source(
+    cx: &SourceCx,
+    target: &str,
+    time: &[f64],
+    values: &[Toml],
+    interpolation: Interpolation,
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Option<Resolved> {
+    let what = &cx.what;
+    let t = source_targets(cx, "target", target, true, driven, p)?;
+    if time.is_empty() || time.len() != values.len() {
+        p.push(format!(
+            "{what}: `time` and `values` need the same, non-zero number of entries ({} and {})",
+            time.len(),
+            values.len()
+        ));
+        return None;
+    }
+    if let Some(k) = time
+        .windows(2)
+        .position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+    {
+        p.push(format!(
+            "{what}: `time` must increase ({} then {})",
+            time[k],
+            time[k + 1]
+        ));
+        return None;
+    }
+    let mut rows = Vec::new();
+    for (k, v) in values.iter().enumerate() {
+        let row: Option<Vec<f64>> = match v {
+            Toml::Array(a) => a
+                .iter()
+                .map(|x| x.as_float().or(x.as_integer().map(|i| i as f64)))
+                .collect(),
+            x => x
+                .as_float()
+                .or(x.as_integer().map(|i| i as f64))
+                .map(|x| vec![x]),
+        };
+        match row {
+            Some(r) if r.len() == t.len() => rows.push(r),
+            Some(r) => p.push(format!(
+                "{what}: values[{}] has {} numbers, target has {} elements",
+                k + 1,
+                r.len(),
+                t.len()
+            )),
+            None => p.push(format!(
+                "{what}: values[{}] is not a number or an array of numbers",
+                k + 1
+            )),
+        }
+    }
+    if rows.len() != values.len() {
+        return None;
+    }
+    Some(Resolved {
+        signal: Signal::Table(TableSignal {
+            time: time.to_vec(),
+            rows,
+            interpolation,
+        }),
+        targets: t,
+        relative_to: Vec::new(),
+    })
+}
+
+/// Inputs that no connection or source drives and that have no start value: a warning per
+/// instance (they keep the FMU's start value).
+fn undriven_inputs(
+    instances: &[PlannedInstance],
+    driven: &Drivers,
+    given_start: &HashSet<(usize, u32)>,
+    warnings: &mut Vec<String>,
+) {
     for (i, inst) in instances.iter().enumerate() {
         let free: Vec<&str> = inst
             .fmu
@@ -864,8 +1037,17 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
             ));
         }
     }
+}
 
-    // --- recorded columns
+/// The results columns: `record` (or by default both ends of every connection), then every
+/// source target; each variable once.
+fn recorded_columns(
+    scenario: &Scenario,
+    instances: &mut [PlannedInstance],
+    links: &[Link],
+    sources: &[PlannedSource],
+    p: &mut Problems,
+) -> Vec<Column> {
     let mut columns: Vec<Column> = Vec::new();
     let mut seen = HashSet::new();
     let mut add = |columns: &mut Vec<Column>, name: String, side: Side, slot: Slot| {
@@ -875,7 +1057,7 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
     };
     match &scenario.record {
         None => {
-            for l in &links {
+            for l in links {
                 add(&mut columns, l.from_name.clone(), Side::Read, l.from);
                 add(&mut columns, l.to_name.clone(), Side::Write, l.to);
             }
@@ -889,7 +1071,7 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                     item.get_ref()
                 );
                 let (i, vars) =
-                    match VarRef::parse(item.get_ref()).and_then(|r| resolve(&instances, &r)) {
+                    match VarRef::parse(item.get_ref()).and_then(|r| resolve(instances, &r)) {
                         Ok(x) => x,
                         Err(e) => {
                             p.push(format!("{what}: {e}"));
@@ -910,44 +1092,32 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
                         .list(kind)
                         .iter()
                         .position(|(vr, _)| *vr == v.vr);
-                    match written {
-                        Some(index) => add(
-                            &mut columns,
-                            name,
-                            Side::Write,
-                            Slot {
-                                instance: i,
-                                kind,
-                                index,
-                            },
-                        ),
-                        None => {
-                            let index = instances[i].reads.slot(kind, v.vr, &v.name);
-                            add(
-                                &mut columns,
-                                name,
-                                Side::Read,
-                                Slot {
-                                    instance: i,
-                                    kind,
-                                    index,
-                                },
-                            );
-                        }
-                    }
+                    let (side, index) = match written {
+                        Some(index) => (Side::Write, index),
+                        None => (Side::Read, instances[i].reads.slot(kind, v.vr, &v.name)),
+                    };
+                    let slot = Slot {
+                        instance: i,
+                        kind,
+                        index,
+                    };
+                    add(&mut columns, name, side, slot);
                 }
             }
         }
     }
-    for s in &sources {
+    for s in sources {
         for (name, slot) in s.target_names.iter().zip(&s.targets) {
             add(&mut columns, name.clone(), Side::Write, *slot);
         }
     }
+    columns
+}
 
-    // --- probes for the metrics
+/// The variables the metrics read at every communication point, as read slots.
+fn metric_probes(instances: &mut [PlannedInstance]) -> Vec<(String, Slot)> {
     let mut probes = Vec::new();
-    for (i, name) in crate::metrics::probes(&instances) {
+    for (i, name) in crate::metrics::probes(instances) {
         let fmu = instances[i].fmu.clone();
         let v = fmu.description.variable(&name).expect("probes exist");
         if let Some(kind) = Kind::of(v.ty) {
@@ -962,23 +1132,5 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
             ));
         }
     }
-
-    if !p.0.is_empty() {
-        let n = p.0.len();
-        bail!("{file}: {n} problem(s):\n  - {}", p.0.join("\n  - "));
-    }
-    Ok(Plan {
-        start,
-        stop,
-        step,
-        steps,
-        tolerance: scenario.tolerance,
-        output: scenario.output.clone(),
-        instances,
-        links,
-        sources,
-        columns,
-        probes,
-        warnings,
-    })
+    probes
 }
