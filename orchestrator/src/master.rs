@@ -15,50 +15,101 @@ use std::time::Instant;
 use anyhow::{Result, anyhow, bail};
 
 use crate::description::Scalar;
-use crate::plan::{Kind, Plan, Side, Slot};
+use crate::plan::{ByType, IoSet, Kind, Plan, Side, Slot, StartValue};
 use crate::recorder::Recorder;
 use crate::slave::{Failure, Slave, Status};
 use crate::sources::Signal;
 
-/// Value references and values of one side of an instance.
+/// The arguments of one batched fmi2Get<Type>/fmi2Set<Type> call: value references and
+/// their values.
 #[derive(Default)]
-struct Buffers {
-    real_vr: Vec<u32>,
-    real: Vec<f64>,
-    int_vr: Vec<u32>,
-    int: Vec<i32>,
-    bool_vr: Vec<u32>,
-    bool: Vec<i32>,
+struct Batch<V> {
+    vr: Vec<u32>,
+    values: Vec<V>,
 }
 
+impl<V: Clone> Batch<V> {
+    /// The value references of `io`, every value `zero`.
+    fn zeros(io: &[(u32, String)], zero: V) -> Batch<V> {
+        Batch {
+            vr: io.iter().map(|(v, _)| *v).collect(),
+            values: vec![zero; io.len()],
+        }
+    }
+
+    fn push(&mut self, vr: u32, value: V) {
+        self.vr.push(vr);
+        self.values.push(value);
+    }
+}
+
+/// The values of one side (reads or writes) of an instance, or its start values: Reals,
+/// Integers and Enumerations, fmi2Booleans (0/1).
+type Buffers = ByType<Batch<f64>, Batch<i32>, Batch<i32>>;
+
+/// Which call failed, and how.
+type CallFailure = (&'static str, Failure);
+
 impl Buffers {
-    fn new(io: &crate::plan::IoSet) -> Buffers {
-        let vrs = |l: &Vec<(u32, String)>| l.iter().map(|(v, _)| *v).collect::<Vec<_>>();
-        Buffers {
-            real_vr: vrs(&io.real),
-            real: vec![0.0; io.real.len()],
-            int_vr: vrs(&io.int),
-            int: vec![0; io.int.len()],
-            bool_vr: vrs(&io.bool),
-            bool: vec![0; io.bool.len()],
+    fn new(io: &IoSet) -> Buffers {
+        ByType {
+            real: Batch::zeros(&io.real, 0.0),
+            int: Batch::zeros(&io.int, 0),
+            bool: Batch::zeros(&io.bool, 0),
         }
     }
 
-    fn get(&self, kind: Kind, index: usize) -> f64 {
+    fn value(&self, kind: Kind, index: usize) -> f64 {
         match kind {
-            Kind::Real => self.real[index],
-            Kind::Int => f64::from(self.int[index]),
-            Kind::Bool => f64::from(self.bool[index]),
+            Kind::Real => self.real.values[index],
+            Kind::Int => f64::from(self.int.values[index]),
+            Kind::Bool => f64::from(self.bool.values[index]),
         }
     }
 
-    fn set(&mut self, kind: Kind, index: usize, value: f64) {
+    fn set_value(&mut self, kind: Kind, index: usize, value: f64) {
         match kind {
-            Kind::Real => self.real[index] = value,
-            Kind::Int => self.int[index] = value as i32,
-            Kind::Bool => self.bool[index] = i32::from(value != 0.0),
+            Kind::Real => self.real.values[index] = value,
+            Kind::Int => self.int.values[index] = value as i32,
+            Kind::Bool => self.bool.values[index] = i32::from(value != 0.0),
         }
     }
+
+    /// One fmi2Get<Type> per type into the values.
+    fn read(&mut self, s: &mut dyn Slave) -> Result<(), CallFailure> {
+        let Buffers { real, int, bool } = self;
+        s.get_real(&real.vr, &mut real.values)
+            .map_err(|f| ("fmi2GetReal", f))?;
+        s.get_integer(&int.vr, &mut int.values)
+            .map_err(|f| ("fmi2GetInteger", f))?;
+        s.get_boolean(&bool.vr, &mut bool.values)
+            .map_err(|f| ("fmi2GetBoolean", f))
+    }
+
+    /// One fmi2Set<Type> per type from the values.
+    fn write(&self, s: &mut dyn Slave) -> Result<(), CallFailure> {
+        s.set_real(&self.real.vr, &self.real.values)
+            .map_err(|f| ("fmi2SetReal", f))?;
+        s.set_integer(&self.int.vr, &self.int.values)
+            .map_err(|f| ("fmi2SetInteger", f))?;
+        s.set_boolean(&self.bool.vr, &self.bool.values)
+            .map_err(|f| ("fmi2SetBoolean", f))
+    }
+}
+
+/// The start values of an instance by type, strings apart (fmi2SetString is called only when
+/// there are any).
+fn start_values(starts: &[StartValue]) -> (Buffers, Batch<String>) {
+    let (mut typed, mut strings) = (Buffers::default(), Batch::default());
+    for s in starts {
+        match &s.value {
+            Scalar::Real(x) => typed.real.push(s.vr, *x),
+            Scalar::Integer(x) => typed.int.push(s.vr, *x),
+            Scalar::Boolean(x) => typed.bool.push(s.vr, i32::from(*x)),
+            Scalar::String(x) => strings.push(s.vr, x.clone()),
+        }
+    }
+    (typed, strings)
 }
 
 /// Values stored one after another in one exchange buffer, copied together: a recorded row
@@ -135,24 +186,22 @@ struct Runtime<'a> {
 impl Runtime<'_> {
     fn read_outputs(&mut self, slaves: &mut [Box<dyn Slave>], t: f64) -> Result<()> {
         for (i, (s, b)) in slaves.iter_mut().zip(&mut self.reads).enumerate() {
-            let check = |r: Status, call: &str| r.map_err(|f| fail(self.plan, i, call, t, f));
-            check(s.get_real(&b.real_vr, &mut b.real), "fmi2GetReal")?;
-            check(s.get_integer(&b.int_vr, &mut b.int), "fmi2GetInteger")?;
-            check(s.get_boolean(&b.bool_vr, &mut b.bool), "fmi2GetBoolean")?;
+            b.read(s.as_mut())
+                .map_err(|(call, f)| fail(self.plan, i, call, t, f))?;
         }
         Ok(())
     }
 
     fn set_inputs(&mut self, slaves: &mut [Box<dyn Slave>], t: f64) -> Result<()> {
         for l in &self.plan.links {
-            let v = self.reads[l.from.instance].get(l.from.kind, l.from.index);
+            let v = self.reads[l.from.instance].value(l.from.kind, l.from.index);
             match l.from.kind {
                 // Integers and booleans are copied as such (the f64 round trip is exact).
                 Kind::Real => {
-                    self.writes[l.to.instance].real[l.to.index] =
-                        self.reads[l.from.instance].real[l.from.index]
+                    self.writes[l.to.instance].real.values[l.to.index] =
+                        self.reads[l.from.instance].real.values[l.from.index]
                 }
-                kind => self.writes[l.to.instance].set(kind, l.to.index, v),
+                kind => self.writes[l.to.instance].set_value(kind, l.to.index, v),
             }
         }
         for ((src, signal), out) in self
@@ -164,14 +213,12 @@ impl Runtime<'_> {
         {
             signal.eval(t, out, &mut self.scratch);
             for (slot, v) in src.targets.iter().zip(out.iter()) {
-                self.writes[slot.instance].set(slot.kind, slot.index, *v);
+                self.writes[slot.instance].set_value(slot.kind, slot.index, *v);
             }
         }
         for (i, (s, b)) in slaves.iter_mut().zip(&self.writes).enumerate() {
-            let check = |r: Status, call: &str| r.map_err(|f| fail(self.plan, i, call, t, f));
-            check(s.set_real(&b.real_vr, &b.real), "fmi2SetReal")?;
-            check(s.set_integer(&b.int_vr, &b.int), "fmi2SetInteger")?;
-            check(s.set_boolean(&b.bool_vr, &b.bool), "fmi2SetBoolean")?;
+            b.write(s.as_mut())
+                .map_err(|(call, f)| fail(self.plan, i, call, t, f))?;
         }
         Ok(())
     }
@@ -186,14 +233,14 @@ impl Runtime<'_> {
             };
             let (dst, from) = (&mut out[k..k + r.len], r.slot.index);
             match r.slot.kind {
-                Kind::Real => dst.copy_from_slice(&b.real[from..from + r.len]),
+                Kind::Real => dst.copy_from_slice(&b.real.values[from..from + r.len]),
                 Kind::Int => {
-                    for (d, v) in dst.iter_mut().zip(&b.int[from..from + r.len]) {
+                    for (d, v) in dst.iter_mut().zip(&b.int.values[from..from + r.len]) {
                         *d = f64::from(*v);
                     }
                 }
                 Kind::Bool => {
-                    for (d, v) in dst.iter_mut().zip(&b.bool[from..from + r.len]) {
+                    for (d, v) in dst.iter_mut().zip(&b.bool.values[from..from + r.len]) {
                         *d = f64::from(*v);
                     }
                 }
@@ -342,35 +389,15 @@ fn initialize(plan: &Plan, slaves: &mut [Box<dyn Slave>], rt: &mut Runtime) -> R
             s.setup_experiment(plan.tolerance, plan.start, Some(plan.stop)),
             "fmi2SetupExperiment",
         )?;
-        let (mut rv, mut r) = (Vec::new(), Vec::new());
-        let (mut iv, mut n) = (Vec::new(), Vec::new());
-        let (mut bv, mut b) = (Vec::new(), Vec::new());
-        let (mut sv, mut st) = (Vec::new(), Vec::new());
-        for sv_ in &inst.starts {
-            match &sv_.value {
-                Scalar::Real(x) => {
-                    rv.push(sv_.vr);
-                    r.push(*x);
-                }
-                Scalar::Integer(x) => {
-                    iv.push(sv_.vr);
-                    n.push(*x);
-                }
-                Scalar::Boolean(x) => {
-                    bv.push(sv_.vr);
-                    b.push(i32::from(*x));
-                }
-                Scalar::String(x) => {
-                    sv.push(sv_.vr);
-                    st.push(x.clone());
-                }
-            }
-        }
-        check(s.set_real(&rv, &r), "fmi2SetReal (start values)")?;
-        check(s.set_integer(&iv, &n), "fmi2SetInteger (start values)")?;
-        check(s.set_boolean(&bv, &b), "fmi2SetBoolean (start values)")?;
-        if !sv.is_empty() {
-            check(s.set_string(&sv, &st), "fmi2SetString (start values)")?;
+        let (typed, strings) = start_values(&inst.starts);
+        typed
+            .write(s.as_mut())
+            .map_err(|(call, f)| fail(plan, i, &format!("{call} (start values)"), t, f))?;
+        if !strings.vr.is_empty() {
+            check(
+                s.set_string(&strings.vr, &strings.values),
+                "fmi2SetString (start values)",
+            )?;
         }
         check(s.enter_initialization_mode(), "fmi2EnterInitializationMode")?;
         check(s.exit_initialization_mode(), "fmi2ExitInitializationMode")?;

@@ -44,42 +44,57 @@ pub struct Slot {
     pub index: usize,
 }
 
-/// Value references of one side (reads or writes) of an instance, by kind, with the
-/// variable names (for the results header).
-#[derive(Clone, Debug, Default)]
-pub struct IoSet {
-    pub real: Vec<(u32, String)>,
-    pub int: Vec<(u32, String)>,
-    pub bool: Vec<(u32, String)>,
+/// One thing per exchanged FMI base type (one batched fmi2Get/fmi2Set call each): `real`,
+/// `int` (Integer and Enumeration) and `bool`. The plan's value references and names
+/// ([`IoSet`]), the master's exchange buffers and its start values are `ByType`s; when the
+/// three parts have one type, [`ByType::get`] picks one by [`Kind`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ByType<R, I = R, B = I> {
+    pub real: R,
+    pub int: I,
+    pub bool: B,
 }
 
-impl IoSet {
-    fn list(&mut self, kind: Kind) -> &mut Vec<(u32, String)> {
+impl<T> ByType<T> {
+    pub fn get(&self, kind: Kind) -> &T {
+        match kind {
+            Kind::Real => &self.real,
+            Kind::Int => &self.int,
+            Kind::Bool => &self.bool,
+        }
+    }
+
+    pub fn get_mut(&mut self, kind: Kind) -> &mut T {
         match kind {
             Kind::Real => &mut self.real,
             Kind::Int => &mut self.int,
             Kind::Bool => &mut self.bool,
         }
     }
+}
+
+/// Value references of one side (reads or writes) of an instance, by kind, with the
+/// variable names (for the results header).
+pub type IoSet = ByType<Vec<(u32, String)>>;
+
+impl IoSet {
     /// The variable name at `index` of `kind`.
     pub fn name(&self, kind: Kind, index: usize) -> &str {
-        match kind {
-            Kind::Real => &self.real[index].1,
-            Kind::Int => &self.int[index].1,
-            Kind::Bool => &self.bool[index].1,
-        }
+        &self.get(kind)[index].1
+    }
+
+    /// The index of `vr` in the list of its kind.
+    pub fn position(&self, kind: Kind, vr: u32) -> Option<usize> {
+        self.get(kind).iter().position(|(v, _)| *v == vr)
     }
 
     /// The index of `vr` in the list of its kind, adding it when new.
     fn slot(&mut self, kind: Kind, vr: u32, name: &str) -> usize {
-        let list = self.list(kind);
-        match list.iter().position(|(v, _)| *v == vr) {
-            Some(i) => i,
-            None => {
-                list.push((vr, name.to_string()));
-                list.len() - 1
-            }
-        }
+        self.position(kind, vr).unwrap_or_else(|| {
+            let list = self.get_mut(kind);
+            list.push((vr, name.to_string()));
+            list.len() - 1
+        })
     }
 }
 
@@ -1087,12 +1102,7 @@ fn recorded_columns(
                         continue;
                     };
                     let name = format!("{}.{}", instances[i].name, v.name);
-                    let written = instances[i]
-                        .writes
-                        .list(kind)
-                        .iter()
-                        .position(|(vr, _)| *vr == v.vr);
-                    let (side, index) = match written {
+                    let (side, index) = match instances[i].writes.position(kind, v.vr) {
                         Some(index) => (Side::Write, index),
                         None => (Side::Read, instances[i].reads.slot(kind, v.vr, &v.name)),
                     };
