@@ -175,7 +175,7 @@ pub fn sweep(
     let all = runs(&params);
     // Validate every run before starting any (cheap: no FMU is instantiated).
     for r in &all {
-        let p = plan::build(scenario, fmus, &r.values)
+        let p = plan::build(scenario, fmus, &r.values, &crate::metrics::probes(fmus))
             .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
         if r.index == 0 {
             for w in &p.warnings {
@@ -221,7 +221,7 @@ pub fn sweep(
             .par_iter()
             .map(|r| {
                 let dir = out.join("runs").join(format!("{:04}-{}", r.index, r.name));
-                let result = plan::build(scenario, fmus, &r.values)
+                let result = plan::build(scenario, fmus, &r.values, &crate::metrics::probes(fmus))
                     .and_then(|p| run::execute(&p, opts.mode, &dir, opts.reuse));
                 let mut values: Vec<String> = vec![r.index.to_string(), csv_field(&r.name)];
                 values.extend(r.values.iter().map(|(_, v)| csv_field(&show(v))));

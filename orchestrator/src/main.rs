@@ -134,7 +134,7 @@ fn main_inner() -> Result<()> {
             native,
         } => {
             let (s, fmus) = load(&scenario, &cli.fmu_dir)?;
-            let p = plan::build(&s, &fmus, &[])?;
+            let p = plan::build(&s, &fmus, &[], &orchestrator::metrics::probes(&fmus))?;
             for w in &p.warnings {
                 eprintln!("cosim: warning: {w}");
             }
@@ -226,14 +226,14 @@ fn main_inner() -> Result<()> {
             repeat,
         } => {
             let (s, fmus) = load(&scenario, &cli.fmu_dir)?;
-            let p = plan::build(&s, &fmus, &[])?;
+            let p = plan::build(&s, &fmus, &[], &orchestrator::metrics::probes(&fmus))?;
             let r = run::bench(&p, &out, repeat)?;
             println!("{}", serde_json::to_string_pretty(&r).expect("json"));
             Ok(())
         }
         Command::Check { scenario } => {
             let (s, fmus) = load(&scenario, &cli.fmu_dir)?;
-            let p = plan::build(&s, &fmus, &[])?;
+            let p = plan::build(&s, &fmus, &[], &orchestrator::metrics::probes(&fmus))?;
             for w in &p.warnings {
                 eprintln!("cosim: warning: {w}");
             }
@@ -242,7 +242,7 @@ fn main_inner() -> Result<()> {
                 let params = batch::parameters(&s)?;
                 let all = batch::runs(&params);
                 for r in &all {
-                    plan::build(&s, &fmus, &r.values)
+                    plan::build(&s, &fmus, &r.values, &orchestrator::metrics::probes(&fmus))
                         .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
                 }
                 runs = all.len();

@@ -28,50 +28,52 @@
 //!   (stop - start) / wall_time (the whole run's), `steps_per_second` = steps / loop_time.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use serde_json::{Value as Json, json};
 
-use crate::description::{Causality, Scalar};
-use crate::plan::{Plan, PlannedInstance};
+use crate::description::{Causality, ModelDescription, Scalar};
+use crate::fmu::Fmu;
+use crate::plan::Plan;
 
-fn output(inst: &PlannedInstance, name: &str) -> bool {
-    inst.fmu
-        .description
-        .variable(name)
+fn output(md: &ModelDescription, name: &str) -> bool {
+    md.variable(name)
         .is_some_and(|v| v.causality == Causality::Output)
 }
 
-fn controller(instances: &[PlannedInstance]) -> Option<usize> {
-    instances
-        .iter()
-        .position(|i| ["p[1]", "adm[1]", "F_ctrl[1]"].iter().any(|n| output(i, n)))
+fn controller(mds: &[&ModelDescription]) -> Option<usize> {
+    mds.iter().position(|md| {
+        ["p[1]", "adm[1]", "F_ctrl[1]"]
+            .iter()
+            .any(|n| output(md, n))
+    })
 }
 
-fn plant(instances: &[PlannedInstance]) -> Option<usize> {
-    let c = controller(instances);
-    instances
-        .iter()
+fn plant(mds: &[&ModelDescription]) -> Option<usize> {
+    let c = controller(mds);
+    mds.iter()
         .enumerate()
-        .position(|(k, i)| Some(k) != c && output(i, "F_ext[3]"))
+        .position(|(k, md)| Some(k) != c && output(md, "F_ext[3]"))
 }
 
-/// The (instance, variable) pairs the metrics read.
-pub fn probes(instances: &[PlannedInstance]) -> Vec<(usize, String)> {
+/// The (instance index, variable) pairs the metrics read, for `plan::build`.
+pub fn probes(fmus: &[Arc<Fmu>]) -> Vec<(usize, String)> {
+    let mds: Vec<&ModelDescription> = fmus.iter().map(|f| &f.description).collect();
     let mut out = Vec::new();
-    if let Some(c) = controller(instances) {
-        if output(&instances[c], "tau.rate_limited") {
+    if let Some(c) = controller(&mds) {
+        if output(mds[c], "tau.rate_limited") {
             out.push((c, "tau.rate_limited".to_string()));
         }
         for (base, n) in [("p", 6), ("adm", 6), ("F_ctrl", 6), ("tau", 7)] {
             for i in 1..=n {
                 let name = format!("{base}[{i}]");
-                if output(&instances[c], &name) {
+                if output(mds[c], &name) {
                     out.push((c, name));
                 }
             }
         }
     }
-    if let Some(p) = plant(instances) {
+    if let Some(p) = plant(&mds) {
         out.push((p, "F_ext[3]".into()));
     }
     out
@@ -113,8 +115,10 @@ impl Signals {
             step: plan.step,
             ..Signals::default()
         };
-        let c = controller(&plan.instances);
-        let pl = plant(&plan.instances);
+        let mds: Vec<&ModelDescription> =
+            plan.instances.iter().map(|i| &i.fmu.description).collect();
+        let c = controller(&mds);
+        let pl = plant(&mds);
         for (k, (_, slot)) in plan.probes.iter().enumerate() {
             let inst = &plan.instances[slot.instance];
             let local = inst.reads.name(slot.kind, slot.index).to_string();

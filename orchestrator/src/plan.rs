@@ -173,7 +173,9 @@ pub struct Plan {
     pub links: Vec<Link>,
     pub sources: Vec<PlannedSource>,
     pub columns: Vec<Column>,
-    /// Variables the metrics need (name "instance.variable", read slot), recorded in memory.
+    /// The caller's probes (name "instance.variable", read slot), read at every
+    /// communication point and kept in memory (the master's `Outcome::probes`), whether or
+    /// not they are recorded.
     pub probes: Vec<(String, Slot)>,
     pub warnings: Vec<String>,
 }
@@ -352,9 +354,16 @@ fn expand_start(
 }
 
 /// Builds the plan of `scenario` with `overrides` (`"instance.variable" = value`, from a
-/// sweep) applied over the instances' start values. Every step adds the problems it finds;
-/// the build fails with all of them at the end.
-pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)]) -> Result<Plan> {
+/// sweep) applied over the instances' start values, and `probes` (instance index in
+/// `scenario.instances` = in `fmus`, variable name) read at every communication point for
+/// the caller (see [`Plan::probes`]). Every step adds the problems it finds; the build fails
+/// with all of them at the end.
+pub fn build(
+    scenario: &Scenario,
+    fmus: &[Arc<Fmu>],
+    overrides: &[(String, Toml)],
+    probes: &[(usize, String)],
+) -> Result<Plan> {
     let mut p = Problems::default();
     let mut warnings = Vec::new();
     let grid = time_grid(scenario, &mut p);
@@ -365,7 +374,7 @@ pub fn build(scenario: &Scenario, fmus: &[Arc<Fmu>], overrides: &[(String, Toml)
     let sources = sources(scenario, &mut instances, &mut driven, &mut p);
     undriven_inputs(&instances, &driven, &given_start, &mut warnings);
     let columns = recorded_columns(scenario, &mut instances, &links, &sources, &mut p);
-    let probes = metric_probes(&mut instances);
+    let probes = probe_slots(probes, &mut instances, &mut p);
     p.finish(scenario)?;
     Ok(Plan {
         start: grid.start,
@@ -1124,23 +1133,47 @@ fn recorded_columns(
     columns
 }
 
-/// The variables the metrics read at every communication point, as read slots.
-fn metric_probes(instances: &mut [PlannedInstance]) -> Vec<(String, Slot)> {
+/// The probes as read slots named `instance.variable`: existing, non-String variables of
+/// existing instances.
+fn probe_slots(
+    requested: &[(usize, String)],
+    instances: &mut [PlannedInstance],
+    p: &mut Problems,
+) -> Vec<(String, Slot)> {
     let mut probes = Vec::new();
-    for (i, name) in crate::metrics::probes(instances) {
-        let fmu = instances[i].fmu.clone();
-        let v = fmu.description.variable(&name).expect("probes exist");
-        if let Some(kind) = Kind::of(v.ty) {
-            let index = instances[i].reads.slot(kind, v.vr, &v.name);
-            probes.push((
-                format!("{}.{}", instances[i].name, name),
-                Slot {
-                    instance: i,
-                    kind,
-                    index,
-                },
+    for (k, (i, name)) in requested.iter().enumerate() {
+        let what = format!("probes[{}] (instance {i}, `{name}`)", k + 1);
+        let n = instances.len();
+        let Some(inst) = instances.get_mut(*i) else {
+            p.push(format!(
+                "{what}: no instance {i}; the scenario has {n} (a probe names an instance by its index from 0)"
             ));
-        }
+            continue;
+        };
+        let fmu = inst.fmu.clone();
+        let Some(v) = fmu.description.variable(name) else {
+            p.push(format!(
+                "{what}: no variable `{name}` in instance `{}`",
+                inst.name
+            ));
+            continue;
+        };
+        let Some(kind) = Kind::of(v.ty) else {
+            p.push(format!(
+                "{what}: `{}.{name}` is a String; probes read Real, Integer, Enumeration and Boolean variables",
+                inst.name
+            ));
+            continue;
+        };
+        let index = inst.reads.slot(kind, v.vr, &v.name);
+        probes.push((
+            format!("{}.{name}", inst.name),
+            Slot {
+                instance: *i,
+                kind,
+                index,
+            },
+        ));
     }
     probes
 }

@@ -46,7 +46,7 @@ fn native_results_equal_fmi_results_bit_for_bit() {
     let path = write_scenario(dir.path(), "chain.toml", CHAIN);
     let s = Scenario::load(&path).unwrap();
     let fmus = plan::load_fmus(&s).unwrap();
-    let p = plan::build(&s, &fmus, &[]).unwrap();
+    let p = plan::build(&s, &fmus, &[], &[]).unwrap();
     let (fmi, nat) = (dir.path().join("fmi"), dir.path().join("native"));
     let r = run::execute(&p, Mode::Fmi, &fmi, false).unwrap();
     assert!(r.error.is_none(), "{:?}", r.error);

@@ -53,7 +53,7 @@ fn allocations(dir: &std::path::Path, stop: &str) -> usize {
     let path = write_scenario(dir, &format!("s{stop}.toml"), &text);
     let s = Scenario::load(&path).unwrap();
     let fmus = plan::load_fmus(&s).unwrap();
-    let p = plan::build(&s, &fmus, &[]).unwrap();
+    let p = plan::build(&s, &fmus, &[], &[]).unwrap();
     let out = dir.join(format!("out{stop}"));
     // Warm up (the logger, thread-locals), then count one run.
     run::execute(&p, run::Mode::Fmi, &out, false).unwrap();

@@ -18,7 +18,7 @@ fn example_scenarios_validate_and_run() {
     for file in ["first_order.toml", "sources.toml"] {
         let s = load(file);
         let fmus = plan::load_fmus(&s).unwrap();
-        let p = plan::build(&s, &fmus, &[]).unwrap_or_else(|e| panic!("{file}: {e:#}"));
+        let p = plan::build(&s, &fmus, &[], &[]).unwrap_or_else(|e| panic!("{file}: {e:#}"));
         let out = dir.path().join(file.replace(".toml", ""));
         let r = run::execute(&p, run::Mode::Fmi, &out, false).unwrap();
         assert!(r.error.is_none(), "{file}: {:?}", r.error);
@@ -28,7 +28,7 @@ fn example_scenarios_validate_and_run() {
     let runs = batch::runs(&batch::parameters(&s).unwrap());
     assert_eq!(runs.len(), 16);
     for r in &runs {
-        plan::build(&s, &fmus, &r.values).unwrap_or_else(|e| panic!("run {}: {e:#}", r.index));
+        plan::build(&s, &fmus, &r.values, &[]).unwrap_or_else(|e| panic!("run {}: {e:#}", r.index));
     }
 }
 

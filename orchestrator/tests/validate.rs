@@ -22,7 +22,7 @@ fn check_with(dir: &Path, fmu_a: &Path, top: &str, body: &str) -> Result<Vec<Str
     std::fs::write(&path, &text).unwrap();
     let s = Scenario::load(&path).map_err(|e| format!("{e:#}"))?;
     let fmus = plan::load_fmus(&s).map_err(|e| format!("{e:#}"))?;
-    plan::build(&s, &fmus, &[])
+    plan::build(&s, &fmus, &[], &[])
         .map(|p| p.warnings)
         .map_err(|e| format!("{e:#}"))
 }
@@ -37,6 +37,20 @@ fn fails(top: &str, body: &str, needles: &[&str]) {
     for n in needles {
         assert!(e.contains(n), "`{n}` missing in:\n{e}");
     }
+}
+
+/// The plan of `body` (as in [`check_with`], the example FMU twice) with `probes`.
+fn plan_of(top: &str, body: &str, probes: &[(usize, String)]) -> Result<plan::Plan, String> {
+    let dir = tempdir();
+    let text = format!(
+        "{HEAD}{top}\n[[instances]]\nname = \"a\"\nfmu = \"{0}\"\n{body}\n[[instances]]\nname = \"b\"\nfmu = \"{0}\"\n",
+        example_fmu().display()
+    );
+    let path = dir.path().join("s.toml");
+    std::fs::write(&path, &text).unwrap();
+    let s = Scenario::load(&path).map_err(|e| format!("{e:#}"))?;
+    let fmus = plan::load_fmus(&s).map_err(|e| format!("{e:#}"))?;
+    plan::build(&s, &fmus, &[], probes).map_err(|e| format!("{e:#}"))
 }
 
 #[test]
@@ -182,6 +196,34 @@ fn sources_drive_inputs_of_the_right_type() {
     );
 }
 
+/// Probes are read slots named `instance.variable`; an instance index out of range, an
+/// unknown variable and a String are problems naming the probe.
+#[test]
+fn probes_are_validated_like_the_scenario() {
+    let probes = |list: &[(usize, &str)]| -> Vec<(usize, String)> {
+        list.iter().map(|(i, n)| (*i, n.to_string())).collect()
+    };
+    let p = plan_of(
+        "",
+        "",
+        &probes(&[(0, "y"), (1, "steps"), (1, "k"), (0, "y")]),
+    )
+    .unwrap();
+    let names: Vec<&str> = p.probes.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["a.y", "b.steps", "b.k", "a.y"]);
+    assert_eq!(p.probes[0].1, p.probes[3].1, "one read slot per variable");
+    assert_eq!(p.probes[1].1.kind, plan::Kind::Int);
+    let e = plan_of("", "", &probes(&[(2, "y"), (0, "nope"), (1, "label")])).unwrap_err();
+    for needle in [
+        "3 problem(s)",
+        "probes[1] (instance 2, `y`): no instance 2; the scenario has 2",
+        "probes[2] (instance 0, `nope`): no variable `nope` in instance `a`",
+        "probes[3] (instance 1, `label`): `b.label` is a String",
+    ] {
+        assert!(e.contains(needle), "`{needle}` missing in:\n{e}");
+    }
+}
+
 #[test]
 fn start_values_must_be_settable_and_well_typed() {
     fails(
@@ -249,7 +291,7 @@ fn time_grid_and_step_size() {
     );
     e.unwrap();
     let s = Scenario::load(&dir.path().join("s.toml")).unwrap();
-    let err = format!("{:#}", plan::build(&s, &[], &[]).unwrap_err());
+    let err = format!("{:#}", plan::build(&s, &[], &[], &[]).unwrap_err());
     assert!(
         err.contains("not a whole number of steps") && err.contains("no [[instances]]"),
         "{err}"
@@ -347,7 +389,7 @@ fn an_fmu_instantiable_once_per_process_cannot_have_two_instances() {
     std::fs::write(&path, text).unwrap();
     let s = Scenario::load(&path).unwrap();
     let fmus = plan::load_fmus(&s).unwrap();
-    let e = format!("{:#}", plan::build(&s, &fmus, &[]).unwrap_err());
+    let e = format!("{:#}", plan::build(&s, &fmus, &[], &[]).unwrap_err());
     assert!(
         e.contains("instances[2] (`b`)") && e.contains("only once per process"),
         "{e}"

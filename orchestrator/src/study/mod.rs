@@ -168,7 +168,8 @@ pub fn run(path: &Path, out: &Path, opts: &StudyOptions) -> Result<Json> {
                 .with_context(|| format!("experiment `{}`: quick", e.name))?;
         }
         let fmus = plan::load_fmus(&s).with_context(|| format!("experiment `{}`", e.name))?;
-        plan::build(&s, &fmus, &[]).with_context(|| format!("experiment `{}`", e.name))?;
+        plan::build(&s, &fmus, &[], &crate::metrics::probes(&fmus))
+            .with_context(|| format!("experiment `{}`", e.name))?;
         prepared.push((e.clone(), s, fmus));
     }
     let mut experiments = Vec::new();
@@ -228,7 +229,7 @@ fn execute(
         }
     };
     if s.sweep.is_none() {
-        let p = plan::build(s, fmus, &[])?;
+        let p = plan::build(s, fmus, &[], &crate::metrics::probes(fmus))?;
         let report = run::execute(&p, Mode::Fmi, dir, false)?;
         if let Some(err) = report.error {
             eprintln!("study: {}: the run stopped: {err:#}", e.name);
