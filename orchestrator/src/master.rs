@@ -1,11 +1,12 @@
 //! The fixed-step Jacobi master (FMI 2.0 CS, section 4).
 //!
 //! Initialization: fmi2SetupExperiment, the start values (in the Instantiated state, as fmpy
-//! does), fmi2EnterInitializationMode, fmi2ExitInitializationMode. Then at every
-//! communication point t_k = start + k * step (k = 0..=N, no accumulation): read every output,
-//! set every input (connections, then sources evaluated at t_k), record row k; for k < N
-//! call fmi2DoStep(t_k, step) on every instance. Row k therefore holds the outputs after the
-//! step that ended at t_k and the inputs set at t_k.
+//! does; they include the t_0 value of each source-driven tunable parameter),
+//! fmi2EnterInitializationMode, fmi2ExitInitializationMode. Then at every communication point
+//! t_k = start + k * step (k = 0..=N, no accumulation): read every output, set every input
+//! and every source-driven tunable parameter (connections, then sources evaluated at t_k),
+//! record row k; for k < N call fmi2DoStep(t_k, step) on every instance. Row k therefore
+//! holds the outputs after the step that ended at t_k and the inputs set at t_k.
 //!
 //! One batched fmi2Get*/fmi2Set* call per instance and type per communication point, into
 //! buffers allocated once: the loop allocates nothing.

@@ -10,7 +10,7 @@ use std::sync::Arc;
 use anyhow::{Result, bail};
 use toml::Value as Toml;
 
-use crate::description::{Causality, ModelDescription, Scalar, VarType, Variable};
+use crate::description::{Causality, ModelDescription, Scalar, VarType, Variability, Variable};
 use crate::fmu::Fmu;
 use crate::names::{VarRef, parse_connection, split_elements};
 use crate::scenario::{Interpolation, Scenario, SourceSpec, Waypoint, flatten};
@@ -122,7 +122,7 @@ pub struct PlannedInstance {
     pub starts: Vec<StartValue>,
     /// Outputs (and other recorded non-inputs) read at every communication point.
     pub reads: IoSet,
-    /// Inputs set at every communication point.
+    /// Inputs (and source-driven tunable parameters) set at every communication point.
     pub writes: IoSet,
 }
 
@@ -371,7 +371,14 @@ pub fn build(
     let given_start = start_values(scenario, overrides, &mut instances, &mut p);
     let mut driven = Drivers::new();
     let links = connections(scenario, &mut instances, &mut driven, &mut p);
-    let sources = sources(scenario, &mut instances, &mut driven, &mut p);
+    let sources = sources(
+        scenario,
+        &mut instances,
+        &mut driven,
+        &given_start,
+        grid.start,
+        &mut p,
+    );
     undriven_inputs(&instances, &driven, &given_start, &mut warnings);
     let columns = recorded_columns(scenario, &mut instances, &links, &sources, &mut p);
     let probes = probe_slots(probes, &mut instances, &mut p);
@@ -392,9 +399,13 @@ pub fn build(
     })
 }
 
-/// The inputs driven so far (by instance and value reference), with the key of what drives
-/// them (`connections[2]`, `sources[1]`).
+/// The inputs (and tunable parameters) driven so far, by instance and value reference, with
+/// the key of what drives them (`connections[2]`, `sources[1]`).
 type Drivers = HashMap<(usize, u32), String>;
+
+/// The variables given a start value, by instance and value reference, with the key that
+/// gave it (`instances[1] (`a`).start."k"`, `sweep."a.k"`).
+type Given = HashMap<(usize, u32), String>;
 
 struct Grid {
     start: f64,
@@ -506,14 +517,14 @@ fn instances(
 }
 
 /// The start values: each instance's `start` table, then the sweep's `overrides` over them.
-/// Returns the (instance, value reference) pairs that got one.
+/// Returns the (instance, value reference) pairs that got one, with the key that gave it.
 fn start_values(
     scenario: &Scenario,
     overrides: &[(String, Toml)],
     instances: &mut [PlannedInstance],
     p: &mut Problems,
-) -> HashSet<(usize, u32)> {
-    let mut given = HashSet::new();
+) -> Given {
+    let mut given = Given::new();
     for (i, spec) in scenario.instances.iter().enumerate() {
         if i >= instances.len() {
             break;
@@ -543,7 +554,7 @@ fn start_values(
 /// value for the same variable replaces an earlier one.
 fn start_value(
     instance: &mut PlannedInstance,
-    given: &mut HashSet<(usize, u32)>,
+    given: &mut Given,
     i: usize,
     key: &str,
     value: &Toml,
@@ -565,7 +576,7 @@ fn start_value(
         }
         match typed_value(md, var, &v) {
             Ok(value) => {
-                given.insert((i, var.vr));
+                given.insert((i, var.vr), what.to_string());
                 let starts = &mut instance.starts;
                 match starts.iter_mut().find(|s| s.vr == var.vr) {
                     Some(s) => s.value = value,
@@ -714,11 +725,15 @@ struct Resolved {
     relative_to: Vec<(usize, u32)>,
 }
 
-/// `sources`: each kind checked and resolved, its targets given write slots.
+/// `sources`: each kind checked and resolved, its targets given write slots. A tunable
+/// parameter driven by a source also gets the source's value at `t0` as its start value, so
+/// that the FMU sees it during initialization as it sees an input's start value.
 fn sources(
     scenario: &Scenario,
     instances: &mut [PlannedInstance],
     driven: &mut Drivers,
+    given_start: &Given,
+    t0: f64,
     p: &mut Problems,
 ) -> Vec<PlannedSource> {
     let mut sources = Vec::new();
@@ -727,6 +742,7 @@ fn sources(
             what: format!("sources[{}] ({})", s + 1, scenario.at(spec)),
             key: format!("sources[{}]", s + 1),
             instances,
+            given_start,
         };
         let resolved = match spec.get_ref() {
             SourceSpec::MinimumJerk {
@@ -756,6 +772,7 @@ fn sources(
             } => table_source(&cx, target, time, values, *interpolation, driven, p),
         };
         let Some(r) = resolved else { continue };
+        parameter_start_values(&r, instances, t0);
         let mut slots = Vec::new();
         let mut target_names = Vec::new();
         for (i, v) in &r.targets {
@@ -785,10 +802,61 @@ struct SourceCx<'a> {
     /// `sources[k]`, naming the driver of an input.
     key: String,
     instances: &'a [PlannedInstance],
+    given_start: &'a Given,
 }
 
-/// Resolves the reference `text` of `field` to the targets of a source: inputs not yet
-/// driven, of a type the source produces (Real only with `real_only`; never String).
+/// `a` or `an` before `word`.
+fn article(word: &str) -> &'static str {
+    if word.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    }
+}
+
+/// Why a source cannot drive `v`, if it cannot: only inputs and tunable parameters can be
+/// set at every communication point (FMI 2.0 section 4.2.4).
+fn not_drivable(v: &Variable) -> Option<String> {
+    match (v.causality, v.variability) {
+        (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => None,
+        (Causality::Parameter, var) => Some(format!(
+            "{} {} parameter, settable only before initialization",
+            article(var.name()),
+            var.name()
+        )),
+        (c, _) => Some(format!("{} {}", article(c.name()), c.name())),
+    }
+}
+
+/// The source's value at `t0` as the start value of each tunable parameter it drives.
+fn parameter_start_values(r: &Resolved, instances: &mut [PlannedInstance], t0: f64) {
+    let parameter = |v: &Variable| v.causality == Causality::Parameter;
+    // A non-finite start time is a problem reported with the time grid.
+    if !t0.is_finite() || !r.targets.iter().any(|(_, v)| parameter(v)) {
+        return;
+    }
+    let width = r.signal.width();
+    let (mut out, mut scratch) = (vec![0.0; width], vec![0.0; 3 * width]);
+    r.signal.eval(t0, &mut out, &mut scratch);
+    for ((i, v), x) in r.targets.iter().zip(out) {
+        let value = match Kind::of(v.ty) {
+            Some(_) if !parameter(v) => continue,
+            Some(Kind::Real) => Scalar::Real(x),
+            Some(Kind::Int) => Scalar::Integer(x as i32),
+            Some(Kind::Bool) => Scalar::Boolean(x != 0.0),
+            None => continue,
+        };
+        instances[*i].starts.push(StartValue {
+            name: v.name.clone(),
+            vr: v.vr,
+            value,
+        });
+    }
+}
+
+/// Resolves the reference `text` of `field` to the targets of a source: inputs or tunable
+/// parameters not yet driven, of a type the source produces (Real only with `real_only`;
+/// never String); a driven parameter takes no start value (the source gives it one).
 fn source_targets(
     cx: &SourceCx,
     field: &str,
@@ -807,10 +875,9 @@ fn source_targets(
     let mut ok = true;
     for v in &vars {
         let n = format!("{}.{}", r.instance, v.name);
-        if v.causality != Causality::Input {
+        if let Some(why) = not_drivable(v) {
             p.push(format!(
-                "{what}: {field}: `{n}` is an {}; a source drives inputs",
-                v.causality.name()
+                "{what}: {field}: `{n}` is {why}; a source drives inputs and tunable parameters"
             ));
             ok = false;
         } else if real_only && v.ty != VarType::Real {
@@ -826,7 +893,16 @@ fn source_targets(
             ok = false;
         } else if let Some(prev) = driven.get(&(i, v.vr)) {
             p.push(format!(
-                "{what}: {field}: the input `{n}` is driven twice (also by {prev})"
+                "{what}: {field}: the {} `{n}` is driven twice (also by {prev})",
+                v.causality.name()
+            ));
+            ok = false;
+        } else if let Some(key) = cx.given_start.get(&(i, v.vr))
+            && v.causality == Causality::Parameter
+        {
+            p.push(format!(
+                "{what}: {field}: the tunable parameter `{n}` also has a start value ({key}); \
+                 the source sets it from t_0 on, during initialization too: give one of the two"
             ));
             ok = false;
         } else {
@@ -856,6 +932,17 @@ fn minimum_jerk_source(
     let pos = pos?;
     let n = pos.len();
     let mut bad = false;
+    if let Some(rel) = relative_to {
+        let all = pos.iter().chain(vel.iter().chain(&acc).flatten().flatten());
+        for (i, v) in all.filter(|(_, v)| v.causality == Causality::Parameter) {
+            p.push(format!(
+                "{what}: relative_to = \"{rel}\": `{}.{}` is a parameter, whose value at t_0 is \
+                 set before initialization, before the outputs it would be relative to exist",
+                cx.instances[*i].name, v.name
+            ));
+            bad = true;
+        }
+    }
     for (field, t) in [("velocity", &vel), ("acceleration", &acc)] {
         match t {
             Some(None) => bad = true,
@@ -1039,7 +1126,7 @@ fn table_source(
 fn undriven_inputs(
     instances: &[PlannedInstance],
     driven: &Drivers,
-    given_start: &HashSet<(usize, u32)>,
+    given_start: &Given,
     warnings: &mut Vec<String>,
 ) {
     for (i, inst) in instances.iter().enumerate() {
@@ -1049,7 +1136,7 @@ fn undriven_inputs(
             .variables
             .iter()
             .filter(|v| v.causality == Causality::Input)
-            .filter(|v| !driven.contains_key(&(i, v.vr)) && !given_start.contains(&(i, v.vr)))
+            .filter(|v| !driven.contains_key(&(i, v.vr)) && !given_start.contains_key(&(i, v.vr)))
             .map(|v| v.name.as_str())
             .collect();
         if !free.is_empty() {

@@ -61,3 +61,82 @@ fn fmu_dir_replaces_the_scenarios_fmu_folder() {
     let tried = missing.path().join("FirstOrder.fmu");
     assert!(err.contains(tried.to_str().unwrap()), "{err}");
 }
+
+/// A table source retunes the gain `k` (a tunable parameter) of FirstOrder mid-run: the FMU
+/// initializes with the table's value at t_0, and from the communication point at which the
+/// table switches the step integrates with the new gain; against the closed form of
+/// T y' + y = k u with k switching from 1 to 3 at t_s.
+#[test]
+fn a_table_source_retunes_a_parameter_mid_run() {
+    let dir = tempdir();
+    let text = r#"
+stop = 1.0
+step = 0.01
+[[instances]]
+name = "lag"
+fmu = "{FMU}"
+start = { T = 0.2, u = 1.0, y0 = 0.0 }
+[[sources]]
+type = "table"
+target = "lag.k"
+interpolation = "hold"
+time = [0.0, 0.505]
+values = [1.0, 3.0]
+"#;
+    let path = write_scenario(dir.path(), "retune.toml", text);
+    let s = Scenario::load(&path).unwrap();
+    let fmus = plan::load_fmus(&s).unwrap();
+    let p = plan::build(&s, &fmus, &[], &[]).unwrap();
+    assert!(p.warnings.is_empty(), "{:?}", p.warnings);
+    let out = dir.path().join("out");
+    let r = run::execute(&p, run::Mode::Fmi, &out, false).unwrap();
+    assert!(r.error.is_none(), "{:?}", r.error);
+    let run_json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(run_json["instances"][0]["start_values"]["k"], 1.0);
+    assert_eq!(run_json["sources"], serde_json::json!(["lag.k"]));
+
+    let (header, rows) = read_csv(&out.join("results.csv"));
+    assert_eq!(header, ["time", "lag.k"]);
+    let (tau, u, t_s): (f64, f64, f64) = (0.2, 1.0, 0.51);
+    let y_s = u * (1.0 - (-t_s / tau).exp());
+    let closed = |t: f64| {
+        if t <= t_s {
+            u * (1.0 - (-t / tau).exp())
+        } else {
+            3.0 * u + (y_s - 3.0 * u) * (-(t - t_s) / tau).exp()
+        }
+    };
+    // The recorded gain, and y from a second run that records it.
+    for row in &rows {
+        let (t, k) = (row[0], row[1]);
+        assert_eq!(k, if t < 0.505 { 1.0 } else { 3.0 }, "t = {t}");
+    }
+    let text = text.replace(
+        "[[instances]]",
+        "record = [\"lag.y\", \"lag.e[1]\"]\n[[instances]]",
+    );
+    let path = write_scenario(dir.path(), "retune_y.toml", &text);
+    let s = Scenario::load(&path).unwrap();
+    let fmus = plan::load_fmus(&s).unwrap();
+    let p = plan::build(&s, &fmus, &[], &[]).unwrap();
+    let out = dir.path().join("out_y");
+    let r = run::execute(&p, run::Mode::Fmi, &out, false).unwrap();
+    assert!(r.error.is_none(), "{:?}", r.error);
+    let (header, rows) = read_csv(&out.join("results.csv"));
+    assert_eq!(header, ["time", "lag.y", "lag.e[1]", "lag.k"]);
+    assert_eq!(rows.len(), 101);
+    // Initialization saw k = 1 (the table at t_0), not the FMU's default k = 2:
+    // e[1] = k u - y0 after fmi2ExitInitializationMode.
+    assert_eq!(rows[0][2], 1.0);
+    for row in &rows {
+        let (t, y) = (row[0], row[1]);
+        assert!(
+            (y - closed(t)).abs() < 1e-12,
+            "t = {t}: y = {y}, closed form {}",
+            closed(t)
+        );
+    }
+    // The gain acts from the step that starts at t_s: y rises past k = 1's limit.
+    assert!(rows[100][1] > 2.5, "{:?}", rows[100]);
+}

@@ -224,6 +224,77 @@ fn probes_are_validated_like_the_scenario() {
     }
 }
 
+/// Sources drive tunable parameters (their value at t_0 becoming the start value), not fixed
+/// ones; a driven parameter takes no start value and no `relative_to`.
+#[test]
+fn sources_drive_tunable_parameters() {
+    let table = |target: &str| {
+        format!(
+            "[[sources]]\ntype = \"table\"\ntarget = \"{target}\"\ntime = [0.0, 0.5]\nvalues = [1.5, 3.0]\ninterpolation = \"hold\"\n"
+        )
+    };
+    let p = plan_of(&table("a.k"), "", &[]).unwrap();
+    let a = &p.instances[0];
+    let k = a
+        .starts
+        .iter()
+        .find(|s| s.name == "k")
+        .expect("k's start value");
+    assert_eq!(k.value, fmi2_slave::Scalar::Real(1.5));
+    assert!(p.columns.iter().any(|c| c.name == "a.k"));
+    assert_eq!(p.sources[0].target_names, ["a.k"]);
+    // Integer and Boolean tunable parameters through a constant.
+    let constant = "[[sources]]\ntype = \"constant\"\ntarget = \"b.substeps\"\nvalue = 3\n\
+                    [[sources]]\ntype = \"constant\"\ntarget = \"b.active\"\nvalue = false\n";
+    let p = plan_of(constant, "", &[]).unwrap();
+    let b = &p.instances[1].starts;
+    assert!(
+        b.iter()
+            .any(|s| s.name == "substeps" && s.value == fmi2_slave::Scalar::Integer(3))
+            && b.iter()
+                .any(|s| s.name == "active" && s.value == fmi2_slave::Scalar::Boolean(false)),
+        "{b:?}"
+    );
+
+    fails(
+        &table("a.y0"),
+        "",
+        &[
+            "sources[1] (",
+            "s.toml:3",
+            "`a.y0` is a fixed parameter, settable only before initialization; a source drives inputs and tunable parameters",
+        ],
+    );
+    fails(
+        &table("a.e[1]"),
+        "",
+        &["`a.e[1]` is an output; a source drives inputs and tunable parameters"],
+    );
+    fails(
+        &table("a.k"),
+        "start.k = 2.0",
+        &[
+            "sources[1]",
+            "the tunable parameter `a.k` also has a start value (instances[1] (`a`).start.\"k\")",
+        ],
+    );
+    let mj = "[[sources]]\ntype = \"minimum_jerk\"\nposition = \"a.k\"\nrelative_to = \"b.y\"\nwaypoints = [{ t = 0, pose = [0] }, { t = 1, pose = [1] }]\n";
+    fails(
+        mj,
+        "",
+        &["sources[1]", "relative_to = \"b.y\": `a.k` is a parameter"],
+    );
+    let twice = format!("{}{}", table("a.k"), table("a.k"));
+    fails(
+        &twice,
+        "",
+        &[
+            "sources[2]",
+            "the parameter `a.k` is driven twice (also by sources[1])",
+        ],
+    );
+}
+
 #[test]
 fn start_values_must_be_settable_and_well_typed() {
     fails(
