@@ -132,6 +132,35 @@ pub fn expand_name(
     }
 }
 
+/// Joins runs of consecutive elements of one vector into ranges, keeping the order:
+/// `q[1]`, `q[2]`, `q[3]`, `u`, `e[2]` -> `q[1..3]`, `u`, `e[2]` (the short form of a list of
+/// variable names, in the reference syntax).
+pub fn compact(names: &[&str]) -> Vec<String> {
+    // (base, first, last) of element runs; whole names have no indices.
+    let mut runs: Vec<(&str, Option<(u32, u32)>)> = Vec::new();
+    for name in names {
+        let (base, index) = match split_elements(name) {
+            Ok((base, Elements::One(i))) => (base, Some(i)),
+            _ => (*name, None),
+        };
+        if let (Some(i), Some((last_base, Some((_, b))))) = (index, runs.last_mut())
+            && *last_base == base
+            && b.checked_add(1) == Some(i)
+        {
+            *b = i;
+            continue;
+        }
+        runs.push((base, index.map(|i| (i, i))));
+    }
+    runs.into_iter()
+        .map(|(base, range)| match range {
+            None => base.to_string(),
+            Some((a, b)) if a == b => format!("{base}[{a}]"),
+            Some((a, b)) => format!("{base}[{a}..{b}]"),
+        })
+        .collect()
+}
+
 /// A connection `from -> to`.
 pub fn parse_connection(text: &str) -> Result<(VarRef, VarRef), String> {
     let Some((from, to)) = text.split_once("->") else {
@@ -194,6 +223,20 @@ mod tests {
             .unwrap_err();
         assert!(e.contains("q[4]"), "{e}");
         assert!(VarRef::parse("a.v").unwrap().expand(exists).is_err());
+    }
+
+    #[test]
+    fn compacts_element_runs_into_ranges() {
+        let names = [
+            "q[1]", "q[2]", "q[3]", "u", "e[2]", "e[4]", "e[5]", "f[1]", "tau.rate", "q[4]",
+        ];
+        assert_eq!(
+            compact(&names),
+            [
+                "q[1..3]", "u", "e[2]", "e[4..5]", "f[1]", "tau.rate", "q[4]"
+            ]
+        );
+        assert!(compact(&[]).is_empty());
     }
 
     #[test]

@@ -12,7 +12,7 @@ use toml::Value as Toml;
 
 use crate::description::{Causality, ModelDescription, Scalar, VarType, Variability, Variable};
 use crate::fmu::Fmu;
-use crate::names::{VarRef, parse_connection, split_elements};
+use crate::names::{VarRef, compact, parse_connection, split_elements};
 use crate::scenario::{Interpolation, Scenario, SourceSpec, Waypoint, flatten};
 use crate::sources::{MinimumJerk, Signal, TableSignal};
 
@@ -379,7 +379,14 @@ pub fn build(
         grid.start,
         &mut p,
     );
-    undriven_inputs(&instances, &driven, &given_start, &mut warnings);
+    undriven_inputs(
+        scenario,
+        &instances,
+        &driven,
+        &given_start,
+        &mut p,
+        &mut warnings,
+    );
     let columns = recorded_columns(scenario, &mut instances, &links, &sources, &mut p);
     let probes = probe_slots(probes, &mut instances, &mut p);
     p.finish(scenario)?;
@@ -1121,32 +1128,78 @@ fn table_source(
     })
 }
 
-/// Inputs that no connection or source drives and that have no start value: a warning per
-/// instance (they keep the FMU's start value).
+/// `undriven`: inputs the scenario leaves at their start values on purpose (each an input
+/// that nothing drives). Any other input that no connection or source drives and that has no
+/// start value is in one warning for the scenario: it keeps the FMU's start value.
 fn undriven_inputs(
+    scenario: &Scenario,
     instances: &[PlannedInstance],
     driven: &Drivers,
     given_start: &Given,
+    p: &mut Problems,
     warnings: &mut Vec<String>,
 ) {
+    let mut declared = HashSet::new();
+    for (k, item) in scenario.undriven.iter().enumerate() {
+        let what = format!(
+            "undriven[{}] ({}) `{}`",
+            k + 1,
+            scenario.at(item),
+            item.get_ref()
+        );
+        let (i, vars) = match VarRef::parse(item.get_ref()).and_then(|r| resolve(instances, &r)) {
+            Ok(x) => x,
+            Err(e) => {
+                p.push(format!("{what}: {e}"));
+                continue;
+            }
+        };
+        for v in vars {
+            let n = format!("{}.{}", instances[i].name, v.name);
+            if v.causality != Causality::Input {
+                let c = v.causality.name();
+                p.push(format!(
+                    "{what}: `{n}` is {} {c}, not an input (`undriven` lists inputs left at their start values)",
+                    article(c)
+                ));
+            } else if let Some(by) = driven.get(&(i, v.vr)) {
+                p.push(format!(
+                    "{what}: the input `{n}` is driven by {by}; `undriven` lists inputs that no connection or source drives"
+                ));
+            } else {
+                declared.insert((i, v.vr));
+            }
+        }
+    }
+    let mut free = Vec::new();
     for (i, inst) in instances.iter().enumerate() {
-        let free: Vec<&str> = inst
+        let names: Vec<&str> = inst
             .fmu
             .description
             .variables
             .iter()
             .filter(|v| v.causality == Causality::Input)
-            .filter(|v| !driven.contains_key(&(i, v.vr)) && !given_start.contains_key(&(i, v.vr)))
-            .map(|v| v.name.as_str())
+            .map(|v| (v, (i, v.vr)))
+            .filter(|(_, key)| {
+                !driven.contains_key(key)
+                    && !given_start.contains_key(key)
+                    && !declared.contains(key)
+            })
+            .map(|(v, _)| v.name.as_str())
             .collect();
-        if !free.is_empty() {
-            warnings.push(format!(
-                "instance `{}`: {} input(s) driven by no connection or source and given no start value keep the FMU's start value: {}",
-                inst.name,
-                free.len(),
-                free.join(", ")
-            ));
-        }
+        free.extend(
+            compact(&names)
+                .into_iter()
+                .map(|n| format!("{}.{n}", inst.name)),
+        );
+    }
+    if !free.is_empty() {
+        warnings.push(format!(
+            "{}: inputs driven by no connection or source, given no start value and not listed in \
+             `undriven` keep the FMU's start value: {}",
+            scenario.path.display(),
+            free.join(", ")
+        ));
     }
 }
 

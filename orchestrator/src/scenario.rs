@@ -38,6 +38,10 @@ pub struct Scenario {
     /// Source-driven inputs are always recorded.
     #[serde(default)]
     pub record: Option<Vec<Spanned<String>>>,
+    /// Inputs left at their start values on purpose (`instance.variable[range]`), so that
+    /// validation does not warn about them; each must be an input that nothing drives.
+    #[serde(default)]
+    pub undriven: Vec<Spanned<String>>,
     /// `"instance.variable" = [v1, v2, ...]`: the Cartesian product is the batch.
     #[serde(default)]
     pub sweep: Option<toml::Table>,
@@ -57,8 +61,8 @@ pub struct Scenario {
 }
 
 /// A variant of a scenario: `extends` names the base file (relative to the variant); every
-/// other key, when present, replaces or amends the base's (connections, sources and the
-/// record list are the base's).
+/// other key, when present, replaces or amends the base's (connections, sources, the record
+/// list and `undriven` are the base's).
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Variant {

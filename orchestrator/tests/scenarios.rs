@@ -3,7 +3,7 @@
 mod common;
 
 use common::*;
-use orchestrator::{batch, plan, run, scenario::Scenario};
+use orchestrator::{batch, metrics, plan, run, scenario::Scenario};
 
 /// A scenario of scenarios/ with its FMUs read from the example FMU's folder (`--fmu-dir`).
 fn load(file: &str) -> Scenario {
@@ -30,6 +30,43 @@ fn example_scenarios_validate_and_run() {
     for r in &runs {
         plan::build(&s, &fmus, &r.values, &[]).unwrap_or_else(|e| panic!("run {}: {e:#}", r.index));
     }
+}
+
+/// Every shipped scenario declares the inputs it leaves at their start values (`undriven`), so
+/// validating it warns about no undriven input; the product scenarios (the study's) warn about
+/// nothing at all. Variants inherit their base's list.
+#[test]
+fn shipped_scenarios_leave_no_input_undriven_by_accident() {
+    let mut checked = 0;
+    for entry in std::fs::read_dir(scenarios_dir()).unwrap() {
+        let path = entry.unwrap().path();
+        let file = path.file_name().unwrap().to_string_lossy().to_string();
+        if !file.ends_with(".toml") || file == "study.toml" {
+            continue;
+        }
+        let mut s = Scenario::load(&path).unwrap();
+        let example = s
+            .instances
+            .iter()
+            .all(|i| i.fmu.ends_with("FirstOrder.fmu"));
+        s.fmu_dir = Some(if example {
+            example_fmu().parent().unwrap().to_path_buf()
+        } else {
+            product_fmu_dir()
+        });
+        let fmus = plan::load_fmus(&s).unwrap();
+        let p = plan::build(&s, &fmus, &[], &metrics::probes(&fmus))
+            .unwrap_or_else(|e| panic!("{file}: {e:#}"));
+        let undriven: Vec<&String> = p
+            .warnings
+            .iter()
+            .filter(|w| w.contains("driven by no connection"))
+            .collect();
+        assert!(undriven.is_empty(), "{file}: {undriven:?}");
+        assert!(example || p.warnings.is_empty(), "{file}: {:?}", p.warnings);
+        checked += 1;
+    }
+    assert!(checked >= 10, "{checked} scenarios");
 }
 
 /// `--fmu-dir` reads each FMU by its file name from the given folder, and a folder without

@@ -53,27 +53,110 @@ fn plan_of(top: &str, body: &str, probes: &[(usize, String)]) -> Result<plan::Pl
     plan::build(&s, &fmus, &[], probes).map_err(|e| format!("{e:#}"))
 }
 
+fn undriven_warnings(w: &[String]) -> Vec<&String> {
+    w.iter()
+        .filter(|w| w.contains("driven by no connection"))
+        .collect()
+}
+
+/// Inputs that nothing drives and that have no start value are one warning for the whole
+/// scenario, naming every instance's; `undriven` silences it for the inputs it lists.
 #[test]
-fn a_valid_scenario_warns_about_undriven_inputs_once_per_instance() {
-    let w = check("connections = [\"a.y -> b.u\"]", "").unwrap();
-    assert_eq!(
-        w.iter()
-            .filter(|w| w.contains("driven by no connection"))
-            .count(),
-        1,
-        "{w:?}"
-    );
+fn undriven_inputs_are_one_warning_per_scenario_unless_declared() {
+    let w = check("", "").unwrap();
+    let u = undriven_warnings(&w);
+    assert_eq!(u.len(), 1, "{w:?}");
     assert!(
-        w.iter()
-            .any(|w| w.contains("instance `a`") && w.contains(": u")),
+        u[0].contains("s.toml: ") && u[0].contains("`undriven`") && u[0].ends_with(": a.u, b.u"),
         "{w:?}"
     );
+    let w = check("connections = [\"a.y -> b.u\"]", "").unwrap();
+    let u = undriven_warnings(&w);
+    assert!(u.len() == 1 && u[0].ends_with(": a.u"), "{w:?}");
     // A start value counts as driving an input.
     let w = check("connections = [\"a.y -> b.u\"]", "start.u = 1.0").unwrap();
-    assert!(
-        !w.iter().any(|w| w.contains("driven by no connection")),
-        "{w:?}"
+    assert!(undriven_warnings(&w).is_empty(), "{w:?}");
+    // Declared: silent; the rest is still named.
+    let w = check("undriven = [\"a.u\"]", "").unwrap();
+    let u = undriven_warnings(&w);
+    assert!(u.len() == 1 && u[0].ends_with(": b.u"), "{w:?}");
+    let w = check("undriven = [\"a.u\", \"b.u\"]", "").unwrap();
+    assert!(undriven_warnings(&w).is_empty(), "{w:?}");
+    // Also with a start value (it stays at its start value on purpose).
+    let w = check("undriven = [\"a.u\", \"b.u\"]", "start.u = 1.0").unwrap();
+    assert!(undriven_warnings(&w).is_empty(), "{w:?}");
+}
+
+/// An `undriven` entry must name inputs that nothing drives.
+#[test]
+fn undriven_entries_name_inputs_that_nothing_drives() {
+    fails(
+        "undriven = [\"a.nope\"]",
+        "",
+        &["undriven[1] (", "s.toml:3", "no variable `nope`"],
     );
+    fails(
+        "undriven = [\"zz.u\"]",
+        "",
+        &["undriven[1]", "no instance `zz`"],
+    );
+    fails(
+        "undriven = [\"a.u\", \"a.e\"]",
+        "",
+        &[
+            "undriven[2]",
+            "`a.e[1]` is an output, not an input",
+            "`a.e[2]` is an output",
+        ],
+    );
+    fails(
+        "undriven = [\"a.k\"]",
+        "",
+        &["undriven[1]", "`a.k` is a parameter, not an input"],
+    );
+    fails(
+        "connections = [\"a.y -> b.u\"]\nundriven = [\"b.u\"]",
+        "",
+        &[
+            "undriven[1] (",
+            "s.toml:4",
+            "the input `b.u` is driven by connections[1]",
+        ],
+    );
+    let src = "[[sources]]\ntype = \"constant\"\ntarget = \"a.u\"\nvalue = 1.0\n";
+    let e = check(&format!("undriven = [\"a.u\"]\n{src}"), "").unwrap_err();
+    assert!(e.contains("`a.u` is driven by sources[1]"), "{e}");
+}
+
+/// A variant inherits its base's `undriven` (and cannot set its own).
+#[test]
+fn variants_inherit_undriven() {
+    let dir = tempdir();
+    let base = format!(
+        "{HEAD}undriven = [\"a.u\"]\n[[instances]]\nname = \"a\"\nfmu = \"{}\"\n",
+        example_fmu().display()
+    );
+    std::fs::write(dir.path().join("base.toml"), base).unwrap();
+    let path = write_scenario(
+        dir.path(),
+        "v.toml",
+        "extends = \"base.toml\"\nstop = 2.0\n",
+    );
+    let s = Scenario::load(&path).unwrap();
+    let fmus = plan::load_fmus(&s).unwrap();
+    let p = plan::build(&s, &fmus, &[], &[]).unwrap();
+    assert!(
+        undriven_warnings(&p.warnings).is_empty(),
+        "{:?}",
+        p.warnings
+    );
+    let bad = write_scenario(
+        dir.path(),
+        "bad.toml",
+        "extends = \"base.toml\"\nundriven = []\n",
+    );
+    let e = format!("{:#}", Scenario::load(&bad).unwrap_err());
+    assert!(e.contains("undriven"), "{e}");
 }
 
 #[test]
