@@ -214,3 +214,43 @@ fn native_mode_without_a_linked_model_is_a_clear_error() {
         "{e}"
     );
 }
+
+/// `--fmu-dir` reads each FMU by its file name from the given folder, and a folder without
+/// it is an error naming the path tried.
+#[test]
+fn fmu_dir_replaces_the_scenarios_fmu_folder() {
+    let scenario = scenarios_dir().join("first_order.toml");
+    let dir = example_fmu().parent().unwrap().to_path_buf();
+    let ok = cosim(&[
+        "check",
+        scenario.to_str().unwrap(),
+        "--fmu-dir",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let missing = tempdir();
+    let bad = cosim(&[
+        "check",
+        scenario.to_str().unwrap(),
+        "--fmu-dir",
+        missing.path().to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(!bad.status.success());
+    let tried = missing.path().join("FirstOrder.fmu");
+    assert!(err.contains(tried.to_str().unwrap()), "{err}");
+}
+
+/// `cosim check` on a scenario that is not valid TOML fails and names the line.
+#[test]
+fn check_names_the_line_of_a_toml_error() {
+    let dir = tempdir();
+    let p = write_scenario(dir.path(), "bad2.toml", "stop = 1.0\nstep = = 0.01\n");
+    let o = cosim(&["check", p.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("line 2"));
+}

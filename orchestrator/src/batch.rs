@@ -244,7 +244,10 @@ pub fn sweep<H: Hook>(
                     Err(e) => ("error", Some(format!("{e:#}")), None),
                 };
                 values.push(status.into());
-                match metrics.as_ref().map(|m| summary_fields(&hook.summary(&m.metrics))) {
+                match metrics
+                    .as_ref()
+                    .map(|m| summary_fields(&hook.summary(&m.metrics)))
+                {
                     Some(Ok((_, fields))) => {
                         values.extend(fields.iter().map(|f| csv_field(f)));
                     }

@@ -84,7 +84,10 @@ impl<'a> Probes<'a> {
 
     /// Rows recorded (communication points reached).
     pub fn rows(&self) -> usize {
-        self.data.len().checked_div(self.plan.probes.len()).unwrap_or(0)
+        self.data
+            .len()
+            .checked_div(self.plan.probes.len())
+            .unwrap_or(0)
     }
 
     /// The series of variable `name` of instance `instance` (an index into

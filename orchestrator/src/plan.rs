@@ -10,10 +10,10 @@ use std::sync::Arc;
 use anyhow::{Result, bail};
 use toml::Value as Toml;
 
-use crate::description::{Causality, ModelDescription, VarType, Variable};
+use crate::description::{Causality, ModelDescription, Scalar, VarType, Variability, Variable};
 use crate::fmu::Fmu;
-use crate::names::{VarRef, parse_connection, split_elements};
-use crate::scenario::{Scenario, SourceSpec, flatten};
+use crate::names::{VarRef, compact, parse_connection, split_elements};
+use crate::scenario::{Interpolation, Scenario, SourceSpec, Waypoint, flatten};
 use crate::sources::{MinimumJerk, Signal, TableSignal};
 
 /// The exchange buffers are grouped by FMI base type (one batched get/set call per type).
@@ -44,62 +44,67 @@ pub struct Slot {
     pub index: usize,
 }
 
-/// Value references of one side (reads or writes) of an instance, by kind, with the
-/// variable names (for the results header).
-#[derive(Clone, Debug, Default)]
-pub struct IoSet {
-    pub real: Vec<(u32, String)>,
-    pub int: Vec<(u32, String)>,
-    pub bool: Vec<(u32, String)>,
+/// One thing per exchanged FMI base type (one batched fmi2Get/fmi2Set call each): `real`,
+/// `int` (Integer and Enumeration) and `bool`. The plan's value references and names
+/// ([`IoSet`]), the master's exchange buffers and its start values are `ByType`s; when the
+/// three parts have one type, [`ByType::get`] picks one by [`Kind`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ByType<R, I = R, B = I> {
+    pub real: R,
+    pub int: I,
+    pub bool: B,
 }
 
-impl IoSet {
-    fn list(&mut self, kind: Kind) -> &mut Vec<(u32, String)> {
+impl<T> ByType<T> {
+    pub fn get(&self, kind: Kind) -> &T {
+        match kind {
+            Kind::Real => &self.real,
+            Kind::Int => &self.int,
+            Kind::Bool => &self.bool,
+        }
+    }
+
+    pub fn get_mut(&mut self, kind: Kind) -> &mut T {
         match kind {
             Kind::Real => &mut self.real,
             Kind::Int => &mut self.int,
             Kind::Bool => &mut self.bool,
         }
     }
+}
+
+/// Value references of one side (reads or writes) of an instance, by kind, with the
+/// variable names (for the results header).
+pub type IoSet = ByType<Vec<(u32, String)>>;
+
+impl IoSet {
     /// The variable name at `index` of `kind`.
     pub fn name(&self, kind: Kind, index: usize) -> &str {
-        match kind {
-            Kind::Real => &self.real[index].1,
-            Kind::Int => &self.int[index].1,
-            Kind::Bool => &self.bool[index].1,
-        }
+        &self.get(kind)[index].1
+    }
+
+    /// The index of `vr` in the list of its kind.
+    pub fn position(&self, kind: Kind, vr: u32) -> Option<usize> {
+        self.get(kind).iter().position(|(v, _)| *v == vr)
     }
 
     /// The index of `vr` in the list of its kind, adding it when new.
     fn slot(&mut self, kind: Kind, vr: u32, name: &str) -> usize {
-        let list = self.list(kind);
-        match list.iter().position(|(v, _)| *v == vr) {
-            Some(i) => i,
-            None => {
-                list.push((vr, name.to_string()));
-                list.len() - 1
-            }
-        }
+        self.position(kind, vr).unwrap_or_else(|| {
+            let list = self.get_mut(kind);
+            list.push((vr, name.to_string()));
+            list.len() - 1
+        })
     }
 }
 
-/// A typed value set on an FMU.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
-}
-
-impl Value {
-    pub fn to_json(&self) -> serde_json::Value {
-        match self {
-            Value::Real(x) => serde_json::json!(x),
-            Value::Integer(i) => serde_json::json!(i),
-            Value::Boolean(b) => serde_json::json!(b),
-            Value::String(s) => serde_json::json!(s),
-        }
+/// A typed value as run.json writes it.
+pub fn to_json(value: &Scalar) -> serde_json::Value {
+    match value {
+        Scalar::Real(x) => serde_json::json!(x),
+        Scalar::Integer(i) => serde_json::json!(i),
+        Scalar::Boolean(b) => serde_json::json!(b),
+        Scalar::String(s) => serde_json::json!(s),
     }
 }
 
@@ -107,7 +112,7 @@ impl Value {
 pub struct StartValue {
     pub name: String,
     pub vr: u32,
-    pub value: Value,
+    pub value: Scalar,
 }
 
 #[derive(Debug)]
@@ -117,7 +122,7 @@ pub struct PlannedInstance {
     pub starts: Vec<StartValue>,
     /// Outputs (and other recorded non-inputs) read at every communication point.
     pub reads: IoSet,
-    /// Inputs set at every communication point.
+    /// Inputs (and source-driven tunable parameters) set at every communication point.
     pub writes: IoSet,
 }
 
@@ -168,7 +173,9 @@ pub struct Plan {
     pub links: Vec<Link>,
     pub sources: Vec<PlannedSource>,
     pub columns: Vec<Column>,
-    /// Variables the metrics need (name "instance.variable", read slot), recorded in memory.
+    /// The caller's probes (name "instance.variable", read slot), read at every
+    /// communication point and kept in memory (the master's `Outcome::probes`), whether or
+    /// not they are recorded.
     pub probes: Vec<(String, Slot)>,
     pub warnings: Vec<String>,
 }
@@ -240,6 +247,19 @@ impl Problems {
     fn push(&mut self, e: impl Into<String>) {
         self.0.push(e.into());
     }
+
+    /// Fails with every problem of `scenario`, if there is any.
+    fn finish(self, scenario: &Scenario) -> Result<()> {
+        if self.0.is_empty() {
+            return Ok(());
+        }
+        let n = self.0.len();
+        bail!(
+            "{}: {n} problem(s):\n  - {}",
+            scenario.path.display(),
+            self.0.join("\n  - ")
+        );
+    }
 }
 
 fn units_match(a: &ModelDescription, ua: &str, b: &ModelDescription, ub: &str) -> bool {
@@ -253,21 +273,21 @@ fn units_match(a: &ModelDescription, ua: &str, b: &ModelDescription, ub: &str) -
 }
 
 /// Converts a TOML value to the typed value of `v`.
-pub fn typed_value(md: &ModelDescription, v: &Variable, value: &Toml) -> Result<Value, String> {
+pub fn typed_value(md: &ModelDescription, v: &Variable, value: &Toml) -> Result<Scalar, String> {
     let got = value.type_str();
     match (v.ty, value) {
-        (VarType::Real, Toml::Float(x)) => Ok(Value::Real(*x)),
-        (VarType::Real, Toml::Integer(i)) => Ok(Value::Real(*i as f64)),
+        (VarType::Real, Toml::Float(x)) => Ok(Scalar::Real(*x)),
+        (VarType::Real, Toml::Integer(i)) => Ok(Scalar::Real(*i as f64)),
         (VarType::Integer, Toml::Integer(i)) => i32::try_from(*i)
-            .map(Value::Integer)
+            .map(Scalar::Integer)
             .map_err(|_| format!("{i} does not fit an fmi2Integer")),
-        (VarType::Boolean, Toml::Boolean(b)) => Ok(Value::Boolean(*b)),
-        (VarType::String, Toml::String(s)) => Ok(Value::String(s.clone())),
+        (VarType::Boolean, Toml::Boolean(b)) => Ok(Scalar::Boolean(*b)),
+        (VarType::String, Toml::String(s)) => Ok(Scalar::String(s.clone())),
         (VarType::Enumeration, Toml::String(item)) => {
             let e = md
                 .enum_type(v)
                 .expect("checked when parsing the description");
-            e.value_of(item).map(Value::Integer).ok_or_else(|| {
+            e.value_of(item).map(Scalar::Integer).ok_or_else(|| {
                 format!(
                     "`{item}` is not an item of enumeration {} (items: {})",
                     e.name,
@@ -282,7 +302,7 @@ pub fn typed_value(md: &ModelDescription, v: &Variable, value: &Toml) -> Result<
             i32::try_from(*i)
                 .ok()
                 .filter(|i| e.item_of(*i).is_some())
-                .map(Value::Integer)
+                .map(Scalar::Integer)
                 .ok_or_else(|| {
                     format!(
                         "{i} is not a value of enumeration {} (items: {})",
@@ -334,18 +354,76 @@ fn expand_start(
 }
 
 /// Builds the plan of `scenario` with `overrides` (`"instance.variable" = value`, from a
-/// sweep) applied over the instances' start values.
+/// sweep) applied over the instances' start values, and `probes` (instance index in
+/// `scenario.instances` = in `fmus`, variable name) read at every communication point for
+/// the caller (see [`Plan::probes`]). Every step adds the problems it finds; the build fails
+/// with all of them at the end.
 pub fn build(
     scenario: &Scenario,
     fmus: &[Arc<Fmu>],
     overrides: &[(String, Toml)],
-    probe_list: &[(usize, String)],
+    probes: &[(usize, String)],
 ) -> Result<Plan> {
     let mut p = Problems::default();
     let mut warnings = Vec::new();
-    let file = scenario.path.display().to_string();
+    let grid = time_grid(scenario, &mut p);
+    let mut instances = instances(scenario, fmus, grid.step, &mut p, &mut warnings);
+    let given_start = start_values(scenario, overrides, &mut instances, &mut p);
+    let mut driven = Drivers::new();
+    let links = connections(scenario, &mut instances, &mut driven, &mut p);
+    let sources = sources(
+        scenario,
+        &mut instances,
+        &mut driven,
+        &given_start,
+        grid.start,
+        &mut p,
+    );
+    undriven_inputs(
+        scenario,
+        &instances,
+        &driven,
+        &given_start,
+        &mut p,
+        &mut warnings,
+    );
+    let columns = recorded_columns(scenario, &mut instances, &links, &sources, &mut p);
+    let probes = probe_slots(probes, &mut instances, &mut p);
+    p.finish(scenario)?;
+    Ok(Plan {
+        start: grid.start,
+        stop: grid.stop,
+        step: grid.step,
+        steps: grid.steps,
+        tolerance: scenario.tolerance,
+        output: scenario.output.clone(),
+        instances,
+        links,
+        sources,
+        columns,
+        probes,
+        warnings,
+    })
+}
 
-    // --- time grid
+/// The inputs (and tunable parameters) driven so far, by instance and value reference, with
+/// the key of what drives them (`connections[2]`, `sources[1]`).
+type Drivers = HashMap<(usize, u32), String>;
+
+/// The variables given a start value, by instance and value reference, with the key that
+/// gave it (`instances[1] (`a`).start."k"`, `sweep."a.k"`).
+type Given = HashMap<(usize, u32), String>;
+
+struct Grid {
+    start: f64,
+    stop: f64,
+    step: f64,
+    steps: u64,
+}
+
+/// `start`, `stop`, `step`: a positive step and a whole number of steps.
+fn time_grid(scenario: &Scenario, p: &mut Problems) -> Grid {
+    let file = scenario.path.display();
     let (start, stop, step) = (scenario.start, scenario.stop, scenario.step);
     let mut steps = 0;
     if !(step > 0.0 && step.is_finite()) {
@@ -364,8 +442,23 @@ pub fn build(
         }
         steps = n as u64;
     }
+    Grid {
+        start,
+        stop,
+        step,
+        steps,
+    }
+}
 
-    // --- instances
+/// `[[instances]]`: names (non-empty, no dot, unique), the step against each FMU's
+/// DefaultExperiment, FMUs that can be instantiated only once per process.
+fn instances(
+    scenario: &Scenario,
+    fmus: &[Arc<Fmu>],
+    step: f64,
+    p: &mut Problems,
+    warnings: &mut Vec<String>,
+) -> Vec<PlannedInstance> {
     let mut names = HashSet::new();
     let mut instances = Vec::new();
     for (i, (spec, fmu)) in scenario.instances.iter().zip(fmus).enumerate() {
@@ -406,7 +499,7 @@ pub fn build(
         });
     }
     if instances.is_empty() {
-        p.push(format!("{file}: no [[instances]]"));
+        p.push(format!("{}: no [[instances]]", scenario.path.display()));
     }
     for (i, inst) in instances.iter().enumerate() {
         let once = inst
@@ -427,75 +520,93 @@ pub fn build(
             ));
         }
     }
+    instances
+}
 
-    // --- start values (scenario, then sweep overrides)
-    let mut given_start: HashSet<(usize, u32)> = HashSet::new();
-    let mut apply_start = |instances: &mut Vec<PlannedInstance>,
-                           p: &mut Problems,
-                           i: usize,
-                           key: &str,
-                           value: &Toml,
-                           what: &str| {
-        let fmu = instances[i].fmu.clone();
-        let md = &fmu.description;
-        let pairs = match expand_start(md, key, value) {
-            Ok(x) => x,
-            Err(e) => return p.push(format!("{what}: {e}")),
-        };
-        for (name, v) in pairs {
-            let var = md.variable(&name).expect("expanded names exist");
-            if let Err(why) = ModelDescription::settable_start(var) {
-                p.push(format!(
-                    "{what}: `{name}` cannot be given a start value: {why}"
-                ));
-                continue;
-            }
-            match typed_value(md, var, &v) {
-                Ok(value) => {
-                    given_start.insert((i, var.vr));
-                    let starts = &mut instances[i].starts;
-                    match starts.iter_mut().find(|s| s.vr == var.vr) {
-                        Some(s) => s.value = value,
-                        None => starts.push(StartValue {
-                            name,
-                            vr: var.vr,
-                            value,
-                        }),
-                    }
-                }
-                Err(e) => p.push(format!("{what}: {e}")),
-            }
-        }
-    };
+/// The start values: each instance's `start` table, then the sweep's `overrides` over them.
+/// Returns the (instance, value reference) pairs that got one, with the key that gave it.
+fn start_values(
+    scenario: &Scenario,
+    overrides: &[(String, Toml)],
+    instances: &mut [PlannedInstance],
+    p: &mut Problems,
+) -> Given {
+    let mut given = Given::new();
     for (i, spec) in scenario.instances.iter().enumerate() {
         if i >= instances.len() {
             break;
         }
         for (key, value) in flatten(&spec.start) {
             let what = format!("instances[{}] (`{}`).start.\"{key}\"", i + 1, spec.name);
-            apply_start(&mut instances, &mut p, i, &key, &value, &what);
+            start_value(&mut instances[i], &mut given, i, &key, &value, &what, p);
         }
     }
     for (key, value) in overrides {
         let what = format!("sweep.\"{key}\"");
         match VarRef::parse(key) {
             Err(e) => p.push(format!("{what}: {e}")),
-            Ok(r) => match find_instance(&instances, &r.instance) {
+            Ok(r) => match find_instance(instances, &r.instance) {
                 None => p.push(format!("{what}: no instance `{}`", r.instance)),
                 Some(i) => {
-                    let local = key
-                        .split_once('.')
-                        .map(|x| x.1)
-                        .unwrap_or_default()
-                        .to_string();
-                    apply_start(&mut instances, &mut p, i, &local, value, &what);
+                    let local = key.split_once('.').map(|x| x.1).unwrap_or_default();
+                    start_value(&mut instances[i], &mut given, i, local, value, &what, p);
                 }
             },
         }
     }
+    given
+}
 
-    // --- connections
-    let mut driven: HashMap<(usize, u32), String> = HashMap::new();
+/// One start-value key (`k`, `q[1..3]`, ...) of instance `i`: settable, well typed; a later
+/// value for the same variable replaces an earlier one.
+fn start_value(
+    instance: &mut PlannedInstance,
+    given: &mut Given,
+    i: usize,
+    key: &str,
+    value: &Toml,
+    what: &str,
+    p: &mut Problems,
+) {
+    let md = &instance.fmu.description;
+    let pairs = match expand_start(md, key, value) {
+        Ok(x) => x,
+        Err(e) => return p.push(format!("{what}: {e}")),
+    };
+    for (name, v) in pairs {
+        let var = md.variable(&name).expect("expanded names exist");
+        if let Err(why) = ModelDescription::settable_start(var) {
+            p.push(format!(
+                "{what}: `{name}` cannot be given a start value: {why}"
+            ));
+            continue;
+        }
+        match typed_value(md, var, &v) {
+            Ok(value) => {
+                given.insert((i, var.vr), what.to_string());
+                let starts = &mut instance.starts;
+                match starts.iter_mut().find(|s| s.vr == var.vr) {
+                    Some(s) => s.value = value,
+                    None => starts.push(StartValue {
+                        name,
+                        vr: var.vr,
+                        value,
+                    }),
+                }
+            }
+            Err(e) => p.push(format!("{what}: {e}")),
+        }
+    }
+}
+
+/// `connections`: output -> input, element by element, with matching types, enumeration
+/// items and units, each input driven once.
+fn connections(
+    scenario: &Scenario,
+    instances: &mut [PlannedInstance],
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Vec<Link> {
     let mut links = Vec::new();
     for (c, conn) in scenario.connections.iter().enumerate() {
         let what = format!(
@@ -511,7 +622,7 @@ pub fn build(
                 continue;
             }
         };
-        let (a, b) = match (resolve(&instances, &from), resolve(&instances, &to)) {
+        let (a, b) = match (resolve(instances, &from), resolve(instances, &to)) {
             (Ok(a), Ok(b)) => (a, b),
             (ra, rb) => {
                 for e in [ra.err(), rb.err()].into_iter().flatten() {
@@ -529,11 +640,8 @@ pub fn build(
             ));
             continue;
         }
-        let (mda, mdb) = (
-            &instances[ia].fmu.description,
-            &instances[ib].fmu.description,
-        );
-        let (mda, mdb) = (mda.clone(), mdb.clone());
+        let (fa, fb) = (instances[ia].fmu.clone(), instances[ib].fmu.clone());
+        let (mda, mdb) = (&fa.description, &fb.description);
         for (x, y) in va.iter().zip(&vb) {
             let (xn, yn) = (
                 format!("{}.{}", from.instance, x.name),
@@ -581,7 +689,7 @@ pub fn build(
                 }
             }
             if let (Some(ua), Some(ub)) = (&x.unit, &y.unit)
-                && !units_match(&mda, ua, &mdb, ub)
+                && !units_match(mda, ua, mdb, ub)
             {
                 p.push(format!(
                     "{what}: unit mismatch: `{xn}` is in {ua}, `{yn}` is in {ub}"
@@ -613,235 +721,68 @@ pub fn build(
             });
         }
     }
+    links
+}
 
-    // --- sources
+/// What a source resolves to: the signal, its targets in the order of its values, and the
+/// `relative_to` variables of a minimum-jerk source.
+struct Resolved {
+    signal: Signal,
+    targets: Vec<(usize, Variable)>,
+    relative_to: Vec<(usize, u32)>,
+}
+
+/// `sources`: each kind checked and resolved, its targets given write slots. A tunable
+/// parameter driven by a source also gets the source's value at `t0` as its start value, so
+/// that the FMU sees it during initialization as it sees an input's start value.
+fn sources(
+    scenario: &Scenario,
+    instances: &mut [PlannedInstance],
+    driven: &mut Drivers,
+    given_start: &Given,
+    t0: f64,
+    p: &mut Problems,
+) -> Vec<PlannedSource> {
     let mut sources = Vec::new();
     for (s, spec) in scenario.sources.iter().enumerate() {
-        let what = format!("sources[{}] ({})", s + 1, scenario.at(spec));
-        // Resolves `field` = reference to input targets.
-        let mut targets = |field: &str,
-                           text: &str,
-                           real_only: bool,
-                           p: &mut Problems|
-         -> Option<Vec<(usize, Variable)>> {
-            let r = VarRef::parse(text)
-                .map_err(|e| p.push(format!("{what}: {field}: {e}")))
-                .ok()?;
-            let (i, vars) = resolve(&instances, &r)
-                .map_err(|e| p.push(format!("{what}: {field} = \"{text}\": {e}")))
-                .ok()?;
-            let mut ok = true;
-            for v in &vars {
-                let n = format!("{}.{}", r.instance, v.name);
-                if v.causality != Causality::Input {
-                    p.push(format!(
-                        "{what}: {field}: `{n}` is an {}; a source drives inputs",
-                        v.causality.name()
-                    ));
-                    ok = false;
-                } else if real_only && v.ty != VarType::Real {
-                    p.push(format!(
-                        "{what}: {field}: `{n}` is {}; this source produces Real values",
-                        v.ty.name()
-                    ));
-                    ok = false;
-                } else if v.ty == VarType::String {
-                    p.push(format!(
-                        "{what}: {field}: `{n}` is a String; sources cannot drive strings"
-                    ));
-                    ok = false;
-                } else if let Some(prev) = driven.get(&(i, v.vr)) {
-                    p.push(format!(
-                        "{what}: {field}: the input `{n}` is driven twice (also by {prev})"
-                    ));
-                    ok = false;
-                } else {
-                    driven.insert((i, v.vr), format!("sources[{}]", s + 1));
-                }
-            }
-            ok.then(|| vars.into_iter().map(|v| (i, v)).collect())
+        let cx = SourceCx {
+            what: format!("sources[{}] ({})", s + 1, scenario.at(spec)),
+            key: format!("sources[{}]", s + 1),
+            instances,
+            given_start,
         };
-        let mut all_targets: Vec<(usize, Variable)> = Vec::new();
-        let mut relative_to = Vec::new();
-        let signal = match spec.get_ref() {
+        let resolved = match spec.get_ref() {
             SourceSpec::MinimumJerk {
                 position,
                 velocity,
                 acceleration,
-                relative_to: rel,
+                relative_to,
                 waypoints,
-            } => {
-                let pos = targets("position", position, true, &mut p);
-                let vel = velocity
-                    .as_ref()
-                    .map(|v| targets("velocity", v, true, &mut p));
-                let acc = acceleration
-                    .as_ref()
-                    .map(|v| targets("acceleration", v, true, &mut p));
-                let Some(pos) = pos else { continue };
-                let n = pos.len();
-                let mut bad = false;
-                for (field, t) in [("velocity", &vel), ("acceleration", &acc)] {
-                    match t {
-                        Some(None) => bad = true,
-                        Some(Some(t)) if t.len() != n => {
-                            p.push(format!(
-                                "{what}: {field} has {} elements, position has {n}",
-                                t.len()
-                            ));
-                            bad = true;
-                        }
-                        _ => {}
-                    }
-                }
-                let profile = MinimumJerk::new(
-                    waypoints.iter().map(|w| w.t).collect(),
-                    waypoints.iter().map(|w| w.pose.clone()).collect(),
-                );
-                let profile = match profile {
-                    Ok(pr) if pr.dim() != n => {
-                        p.push(format!(
-                            "{what}: waypoints have {} pose elements, position has {n}",
-                            pr.dim()
-                        ));
-                        continue;
-                    }
-                    Ok(pr) => pr,
-                    Err(e) => {
-                        p.push(format!("{what}: waypoints: {e}"));
-                        continue;
-                    }
-                };
-                if let Some(rel) = rel {
-                    match VarRef::parse(rel).and_then(|r| resolve(&instances, &r)) {
-                        Err(e) => p.push(format!("{what}: relative_to = \"{rel}\": {e}")),
-                        Ok((_, vars)) if vars.len() != n => p.push(format!(
-                            "{what}: relative_to = \"{rel}\" has {} elements, position has {n}",
-                            vars.len()
-                        )),
-                        Ok((i, vars)) => {
-                            for v in vars {
-                                if v.ty != VarType::Real {
-                                    p.push(format!(
-                                        "{what}: relative_to: `{}` is not a Real",
-                                        v.name
-                                    ));
-                                }
-                                relative_to.push((i, v.vr));
-                            }
-                        }
-                    }
-                }
-                if bad {
-                    continue;
-                }
-                all_targets.extend(pos);
-                let (hv, ha) = (matches!(vel, Some(Some(_))), matches!(acc, Some(Some(_))));
-                if let Some(Some(v)) = vel {
-                    all_targets.extend(v);
-                }
-                if let Some(Some(a)) = acc {
-                    all_targets.extend(a);
-                }
-                Signal::MinimumJerk {
-                    profile,
-                    velocity: hv,
-                    acceleration: ha,
-                }
-            }
+            } => minimum_jerk_source(
+                &cx,
+                position,
+                velocity.as_deref(),
+                acceleration.as_deref(),
+                relative_to.as_deref(),
+                waypoints,
+                driven,
+                p,
+            ),
             SourceSpec::Constant { target, value } => {
-                let Some(t) = targets("target", target, false, &mut p) else {
-                    continue;
-                };
-                let items: Vec<Toml> = match value {
-                    Toml::Array(a) if a.len() == t.len() => a.clone(),
-                    Toml::Array(a) => {
-                        p.push(format!(
-                            "{what}: value has {} elements, target has {}",
-                            a.len(),
-                            t.len()
-                        ));
-                        continue;
-                    }
-                    v => vec![v.clone(); t.len()],
-                };
-                let mut values = Vec::new();
-                for ((i, v), item) in t.iter().zip(&items) {
-                    match typed_value(&instances[*i].fmu.description, v, item) {
-                        Ok(Value::Real(x)) => values.push(x),
-                        Ok(Value::Integer(k)) => values.push(f64::from(k)),
-                        Ok(Value::Boolean(b)) => values.push(if b { 1.0 } else { 0.0 }),
-                        Ok(Value::String(_)) => unreachable!("strings rejected above"),
-                        Err(e) => p.push(format!("{what}: value: {e}")),
-                    }
-                }
-                all_targets.extend(t);
-                Signal::Constant(values)
+                constant_source(&cx, target, value, driven, p)
             }
             SourceSpec::Table {
                 target,
                 time,
                 values,
                 interpolation,
-            } => {
-                let Some(t) = targets("target", target, true, &mut p) else {
-                    continue;
-                };
-                if time.is_empty() || time.len() != values.len() {
-                    p.push(format!("{what}: `time` and `values` need the same, non-zero number of entries ({} and {})", time.len(), values.len()));
-                    continue;
-                }
-                if let Some(k) = time
-                    .windows(2)
-                    .position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
-                {
-                    p.push(format!(
-                        "{what}: `time` must increase ({} then {})",
-                        time[k],
-                        time[k + 1]
-                    ));
-                    continue;
-                }
-                let mut rows = Vec::new();
-                for (k, v) in values.iter().enumerate() {
-                    let row: Option<Vec<f64>> = match v {
-                        Toml::Array(a) => a
-                            .iter()
-                            .map(|x| x.as_float().or(x.as_integer().map(|i| i as f64)))
-                            .collect(),
-                        x => x
-                            .as_float()
-                            .or(x.as_integer().map(|i| i as f64))
-                            .map(|x| vec![x]),
-                    };
-                    match row {
-                        Some(r) if r.len() == t.len() => rows.push(r),
-                        Some(r) => p.push(format!(
-                            "{what}: values[{}] has {} numbers, target has {} elements",
-                            k + 1,
-                            r.len(),
-                            t.len()
-                        )),
-                        None => p.push(format!(
-                            "{what}: values[{}] is not a number or an array of numbers",
-                            k + 1
-                        )),
-                    }
-                }
-                if rows.len() != values.len() {
-                    continue;
-                }
-                all_targets.extend(t);
-                Signal::Table(TableSignal {
-                    time: time.clone(),
-                    rows,
-                    interpolation: *interpolation,
-                })
-            }
+            } => table_source(&cx, target, time, values, *interpolation, driven, p),
         };
+        let Some(r) = resolved else { continue };
+        parameter_start_values(&r, instances, t0);
         let mut slots = Vec::new();
         let mut target_names = Vec::new();
-        for (i, v) in &all_targets {
+        for (i, v) in &r.targets {
             let kind = Kind::of(v.ty).expect("strings rejected");
             let index = instances[*i].writes.slot(kind, v.vr, &v.name);
             slots.push(Slot {
@@ -852,35 +793,425 @@ pub fn build(
             target_names.push(format!("{}.{}", instances[*i].name, v.name));
         }
         sources.push(PlannedSource {
-            signal,
+            signal: r.signal,
             targets: slots,
             target_names,
-            relative_to,
+            relative_to: r.relative_to,
         });
     }
+    sources
+}
 
-    // --- inputs left undriven: a warning (the FMU's start value or the scenario's is used)
+/// The context of one source: its key for messages and the instances.
+struct SourceCx<'a> {
+    /// `sources[k] (file:line)`, prefixing messages.
+    what: String,
+    /// `sources[k]`, naming the driver of an input.
+    key: String,
+    instances: &'a [PlannedInstance],
+    given_start: &'a Given,
+}
+
+/// `a` or `an` before `word`.
+fn article(word: &str) -> &'static str {
+    if word.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    }
+}
+
+/// Why a source cannot drive `v`, if it cannot: only inputs and tunable parameters can be
+/// set at every communication point (FMI 2.0 section 4.2.4).
+fn not_drivable(v: &Variable) -> Option<String> {
+    match (v.causality, v.variability) {
+        (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => None,
+        (Causality::Parameter, var) => Some(format!(
+            "{} {} parameter, settable only before initialization",
+            article(var.name()),
+            var.name()
+        )),
+        (c, _) => Some(format!("{} {}", article(c.name()), c.name())),
+    }
+}
+
+/// The source's value at `t0` as the start value of each tunable parameter it drives.
+fn parameter_start_values(r: &Resolved, instances: &mut [PlannedInstance], t0: f64) {
+    let parameter = |v: &Variable| v.causality == Causality::Parameter;
+    // A non-finite start time is a problem reported with the time grid.
+    if !t0.is_finite() || !r.targets.iter().any(|(_, v)| parameter(v)) {
+        return;
+    }
+    let width = r.signal.width();
+    let (mut out, mut scratch) = (vec![0.0; width], vec![0.0; 3 * width]);
+    r.signal.eval(t0, &mut out, &mut scratch);
+    for ((i, v), x) in r.targets.iter().zip(out) {
+        let value = match Kind::of(v.ty) {
+            Some(_) if !parameter(v) => continue,
+            Some(Kind::Real) => Scalar::Real(x),
+            Some(Kind::Int) => Scalar::Integer(x as i32),
+            Some(Kind::Bool) => Scalar::Boolean(x != 0.0),
+            None => continue,
+        };
+        instances[*i].starts.push(StartValue {
+            name: v.name.clone(),
+            vr: v.vr,
+            value,
+        });
+    }
+}
+
+/// Resolves the reference `text` of `field` to the targets of a source: inputs or tunable
+/// parameters not yet driven, of a type the source produces (Real only with `real_only`;
+/// never String); a driven parameter takes no start value (the source gives it one).
+fn source_targets(
+    cx: &SourceCx,
+    field: &str,
+    text: &str,
+    real_only: bool,
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Option<Vec<(usize, Variable)>> {
+    let what = &cx.what;
+    let r = VarRef::parse(text)
+        .map_err(|e| p.push(format!("{what}: {field}: {e}")))
+        .ok()?;
+    let (i, vars) = resolve(cx.instances, &r)
+        .map_err(|e| p.push(format!("{what}: {field} = \"{text}\": {e}")))
+        .ok()?;
+    let mut ok = true;
+    for v in &vars {
+        let n = format!("{}.{}", r.instance, v.name);
+        if let Some(why) = not_drivable(v) {
+            p.push(format!(
+                "{what}: {field}: `{n}` is {why}; a source drives inputs and tunable parameters"
+            ));
+            ok = false;
+        } else if real_only && v.ty != VarType::Real {
+            p.push(format!(
+                "{what}: {field}: `{n}` is {}; this source produces Real values",
+                v.ty.name()
+            ));
+            ok = false;
+        } else if v.ty == VarType::String {
+            p.push(format!(
+                "{what}: {field}: `{n}` is a String; sources cannot drive strings"
+            ));
+            ok = false;
+        } else if let Some(prev) = driven.get(&(i, v.vr)) {
+            p.push(format!(
+                "{what}: {field}: the {} `{n}` is driven twice (also by {prev})",
+                v.causality.name()
+            ));
+            ok = false;
+        } else if let Some(key) = cx.given_start.get(&(i, v.vr))
+            && v.causality == Causality::Parameter
+        {
+            p.push(format!(
+                "{what}: {field}: the tunable parameter `{n}` also has a start value ({key}); \
+                 the source sets it from t_0 on, during initialization too: give one of the two"
+            ));
+            ok = false;
+        } else {
+            driven.insert((i, v.vr), cx.key.clone());
+        }
+    }
+    ok.then(|| vars.into_iter().map(|v| (i, v)).collect())
+}
+
+/// `type = "minimum_jerk"`: position (and optional velocity and acceleration) targets of the
+/// same length as the waypoints' poses, an optional `relative_to` of Reals of that length.
+#[allow(clippy::too_many_arguments)]
+fn minimum_jerk_source(
+    cx: &SourceCx,
+    position: &str,
+    velocity: Option<&str>,
+    acceleration: Option<&str>,
+    relative_to: Option<&str>,
+    waypoints: &[Waypoint],
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Option<Resolved> {
+    let what = &cx.what;
+    let pos = source_targets(cx, "position", position, true, driven, p);
+    let vel = velocity.map(|v| source_targets(cx, "velocity", v, true, driven, p));
+    let acc = acceleration.map(|v| source_targets(cx, "acceleration", v, true, driven, p));
+    let pos = pos?;
+    let n = pos.len();
+    let mut bad = false;
+    if let Some(rel) = relative_to {
+        let all = pos.iter().chain(vel.iter().chain(&acc).flatten().flatten());
+        for (i, v) in all.filter(|(_, v)| v.causality == Causality::Parameter) {
+            p.push(format!(
+                "{what}: relative_to = \"{rel}\": `{}.{}` is a parameter, whose value at t_0 is \
+                 set before initialization, before the outputs it would be relative to exist",
+                cx.instances[*i].name, v.name
+            ));
+            bad = true;
+        }
+    }
+    for (field, t) in [("velocity", &vel), ("acceleration", &acc)] {
+        match t {
+            Some(None) => bad = true,
+            Some(Some(t)) if t.len() != n => {
+                p.push(format!(
+                    "{what}: {field} has {} elements, position has {n}",
+                    t.len()
+                ));
+                bad = true;
+            }
+            _ => {}
+        }
+    }
+    let profile = MinimumJerk::new(
+        waypoints.iter().map(|w| w.t).collect(),
+        waypoints.iter().map(|w| w.pose.clone()).collect(),
+    );
+    let profile = match profile {
+        Ok(pr) if pr.dim() != n => {
+            p.push(format!(
+                "{what}: waypoints have {} pose elements, position has {n}",
+                pr.dim()
+            ));
+            return None;
+        }
+        Ok(pr) => pr,
+        Err(e) => {
+            p.push(format!("{what}: waypoints: {e}"));
+            return None;
+        }
+    };
+    let mut offsets = Vec::new();
+    if let Some(rel) = relative_to {
+        match VarRef::parse(rel).and_then(|r| resolve(cx.instances, &r)) {
+            Err(e) => p.push(format!("{what}: relative_to = \"{rel}\": {e}")),
+            Ok((_, vars)) if vars.len() != n => p.push(format!(
+                "{what}: relative_to = \"{rel}\" has {} elements, position has {n}",
+                vars.len()
+            )),
+            Ok((i, vars)) => {
+                for v in vars {
+                    if v.ty != VarType::Real {
+                        p.push(format!("{what}: relative_to: `{}` is not a Real", v.name));
+                    }
+                    offsets.push((i, v.vr));
+                }
+            }
+        }
+    }
+    if bad {
+        return None;
+    }
+    let (velocity, acceleration) = (matches!(vel, Some(Some(_))), matches!(acc, Some(Some(_))));
+    let mut targets = pos;
+    targets.extend(vel.flatten().into_iter().flatten());
+    targets.extend(acc.flatten().into_iter().flatten());
+    Some(Resolved {
+        signal: Signal::MinimumJerk {
+            profile,
+            velocity,
+            acceleration,
+        },
+        targets,
+        relative_to: offsets,
+    })
+}
+
+/// `type = "constant"`: one value for every target element, or one per element, each of the
+/// element's type.
+fn constant_source(
+    cx: &SourceCx,
+    target: &str,
+    value: &Toml,
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Option<Resolved> {
+    let what = &cx.what;
+    let t = source_targets(cx, "target", target, false, driven, p)?;
+    let items: Vec<Toml> = match value {
+        Toml::Array(a) if a.len() == t.len() => a.clone(),
+        Toml::Array(a) => {
+            p.push(format!(
+                "{what}: value has {} elements, target has {}",
+                a.len(),
+                t.len()
+            ));
+            return None;
+        }
+        v => vec![v.clone(); t.len()],
+    };
+    let mut values = Vec::new();
+    for ((i, v), item) in t.iter().zip(&items) {
+        match typed_value(&cx.instances[*i].fmu.description, v, item) {
+            Ok(Scalar::Real(x)) => values.push(x),
+            Ok(Scalar::Integer(k)) => values.push(f64::from(k)),
+            Ok(Scalar::Boolean(b)) => values.push(if b { 1.0 } else { 0.0 }),
+            Ok(Scalar::String(_)) => unreachable!("strings rejected above"),
+            Err(e) => p.push(format!("{what}: value: {e}")),
+        }
+    }
+    Some(Resolved {
+        signal: Signal::Constant(values),
+        targets: t,
+        relative_to: Vec::new(),
+    })
+}
+
+/// `type = "table"`: increasing times, one number (or one array of target width) per time.
+fn table_source(
+    cx: &SourceCx,
+    target: &str,
+    time: &[f64],
+    values: &[Toml],
+    interpolation: Interpolation,
+    driven: &mut Drivers,
+    p: &mut Problems,
+) -> Option<Resolved> {
+    let what = &cx.what;
+    let t = source_targets(cx, "target", target, true, driven, p)?;
+    if time.is_empty() || time.len() != values.len() {
+        p.push(format!(
+            "{what}: `time` and `values` need the same, non-zero number of entries ({} and {})",
+            time.len(),
+            values.len()
+        ));
+        return None;
+    }
+    if let Some(k) = time
+        .windows(2)
+        .position(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+    {
+        p.push(format!(
+            "{what}: `time` must increase ({} then {})",
+            time[k],
+            time[k + 1]
+        ));
+        return None;
+    }
+    let mut rows = Vec::new();
+    for (k, v) in values.iter().enumerate() {
+        let row: Option<Vec<f64>> = match v {
+            Toml::Array(a) => a
+                .iter()
+                .map(|x| x.as_float().or(x.as_integer().map(|i| i as f64)))
+                .collect(),
+            x => x
+                .as_float()
+                .or(x.as_integer().map(|i| i as f64))
+                .map(|x| vec![x]),
+        };
+        match row {
+            Some(r) if r.len() == t.len() => rows.push(r),
+            Some(r) => p.push(format!(
+                "{what}: values[{}] has {} numbers, target has {} elements",
+                k + 1,
+                r.len(),
+                t.len()
+            )),
+            None => p.push(format!(
+                "{what}: values[{}] is not a number or an array of numbers",
+                k + 1
+            )),
+        }
+    }
+    if rows.len() != values.len() {
+        return None;
+    }
+    Some(Resolved {
+        signal: Signal::Table(TableSignal {
+            time: time.to_vec(),
+            rows,
+            interpolation,
+        }),
+        targets: t,
+        relative_to: Vec::new(),
+    })
+}
+
+/// `undriven`: inputs the scenario leaves at their start values on purpose (each an input
+/// that nothing drives). Any other input that no connection or source drives and that has no
+/// start value is in one warning for the scenario: it keeps the FMU's start value.
+fn undriven_inputs(
+    scenario: &Scenario,
+    instances: &[PlannedInstance],
+    driven: &Drivers,
+    given_start: &Given,
+    p: &mut Problems,
+    warnings: &mut Vec<String>,
+) {
+    let mut declared = HashSet::new();
+    for (k, item) in scenario.undriven.iter().enumerate() {
+        let what = format!(
+            "undriven[{}] ({}) `{}`",
+            k + 1,
+            scenario.at(item),
+            item.get_ref()
+        );
+        let (i, vars) = match VarRef::parse(item.get_ref()).and_then(|r| resolve(instances, &r)) {
+            Ok(x) => x,
+            Err(e) => {
+                p.push(format!("{what}: {e}"));
+                continue;
+            }
+        };
+        for v in vars {
+            let n = format!("{}.{}", instances[i].name, v.name);
+            if v.causality != Causality::Input {
+                let c = v.causality.name();
+                p.push(format!(
+                    "{what}: `{n}` is {} {c}, not an input (`undriven` lists inputs left at their start values)",
+                    article(c)
+                ));
+            } else if let Some(by) = driven.get(&(i, v.vr)) {
+                p.push(format!(
+                    "{what}: the input `{n}` is driven by {by}; `undriven` lists inputs that no connection or source drives"
+                ));
+            } else {
+                declared.insert((i, v.vr));
+            }
+        }
+    }
+    let mut free = Vec::new();
     for (i, inst) in instances.iter().enumerate() {
-        let free: Vec<&str> = inst
+        let names: Vec<&str> = inst
             .fmu
             .description
             .variables
             .iter()
             .filter(|v| v.causality == Causality::Input)
-            .filter(|v| !driven.contains_key(&(i, v.vr)) && !given_start.contains(&(i, v.vr)))
-            .map(|v| v.name.as_str())
+            .map(|v| (v, (i, v.vr)))
+            .filter(|(_, key)| {
+                !driven.contains_key(key)
+                    && !given_start.contains_key(key)
+                    && !declared.contains(key)
+            })
+            .map(|(v, _)| v.name.as_str())
             .collect();
-        if !free.is_empty() {
-            warnings.push(format!(
-                "instance `{}`: {} input(s) driven by no connection or source and given no start value keep the FMU's start value: {}",
-                inst.name,
-                free.len(),
-                free.join(", ")
-            ));
-        }
+        free.extend(
+            compact(&names)
+                .into_iter()
+                .map(|n| format!("{}.{n}", inst.name)),
+        );
     }
+    if !free.is_empty() {
+        warnings.push(format!(
+            "{}: inputs driven by no connection or source, given no start value and not listed in \
+             `undriven` keep the FMU's start value: {}",
+            scenario.path.display(),
+            free.join(", ")
+        ));
+    }
+}
 
-    // --- recorded columns
+/// The results columns: `record` (or by default both ends of every connection), then every
+/// source target; each variable once.
+fn recorded_columns(
+    scenario: &Scenario,
+    instances: &mut [PlannedInstance],
+    links: &[Link],
+    sources: &[PlannedSource],
+    p: &mut Problems,
+) -> Vec<Column> {
     let mut columns: Vec<Column> = Vec::new();
     let mut seen = HashSet::new();
     let mut add = |columns: &mut Vec<Column>, name: String, side: Side, slot: Slot| {
@@ -890,7 +1221,7 @@ pub fn build(
     };
     match &scenario.record {
         None => {
-            for l in &links {
+            for l in links {
                 add(&mut columns, l.from_name.clone(), Side::Read, l.from);
                 add(&mut columns, l.to_name.clone(), Side::Write, l.to);
             }
@@ -904,7 +1235,7 @@ pub fn build(
                     item.get_ref()
                 );
                 let (i, vars) =
-                    match VarRef::parse(item.get_ref()).and_then(|r| resolve(&instances, &r)) {
+                    match VarRef::parse(item.get_ref()).and_then(|r| resolve(instances, &r)) {
                         Ok(x) => x,
                         Err(e) => {
                             p.push(format!("{what}: {e}"));
@@ -920,65 +1251,63 @@ pub fn build(
                         continue;
                     };
                     let name = format!("{}.{}", instances[i].name, v.name);
-                    let written = instances[i]
-                        .writes
-                        .list(kind)
-                        .iter()
-                        .position(|(vr, _)| *vr == v.vr);
-                    match written {
-                        Some(index) => add(
-                            &mut columns,
-                            name,
-                            Side::Write,
-                            Slot {
-                                instance: i,
-                                kind,
-                                index,
-                            },
-                        ),
-                        None => {
-                            let index = instances[i].reads.slot(kind, v.vr, &v.name);
-                            add(
-                                &mut columns,
-                                name,
-                                Side::Read,
-                                Slot {
-                                    instance: i,
-                                    kind,
-                                    index,
-                                },
-                            );
-                        }
-                    }
+                    let (side, index) = match instances[i].writes.position(kind, v.vr) {
+                        Some(index) => (Side::Write, index),
+                        None => (Side::Read, instances[i].reads.slot(kind, v.vr, &v.name)),
+                    };
+                    let slot = Slot {
+                        instance: i,
+                        kind,
+                        index,
+                    };
+                    add(&mut columns, name, side, slot);
                 }
             }
         }
     }
-    for s in &sources {
+    for s in sources {
         for (name, slot) in s.target_names.iter().zip(&s.targets) {
             add(&mut columns, name.clone(), Side::Write, *slot);
         }
     }
+    columns
+}
 
-    // --- probes for the metrics
+/// The probes as read slots named `instance.variable`: existing, non-String variables of
+/// existing instances.
+fn probe_slots(
+    requested: &[(usize, String)],
+    instances: &mut [PlannedInstance],
+    p: &mut Problems,
+) -> Vec<(String, Slot)> {
     let mut probes = Vec::new();
-    for (i, name) in probe_list {
-        let Some(inst) = instances.get(*i) else {
-            p.push(format!("probe {i} `{name}`: no instance {i}"));
+    for (k, (i, name)) in requested.iter().enumerate() {
+        let what = format!("probes[{}] (instance {i}, `{name}`)", k + 1);
+        let n = instances.len();
+        let Some(inst) = instances.get_mut(*i) else {
+            p.push(format!(
+                "{what}: no instance {i}; the scenario has {n} (a probe names an instance by its index from 0)"
+            ));
             continue;
         };
         let fmu = inst.fmu.clone();
         let Some(v) = fmu.description.variable(name) else {
-            p.push(format!("probe `{}.{name}`: no such variable", inst.name));
+            p.push(format!(
+                "{what}: no variable `{name}` in instance `{}`",
+                inst.name
+            ));
             continue;
         };
         let Some(kind) = Kind::of(v.ty) else {
-            p.push(format!("probe `{}.{name}`: a String cannot be probed", inst.name));
+            p.push(format!(
+                "{what}: `{}.{name}` is a String; probes read Real, Integer, Enumeration and Boolean variables",
+                inst.name
+            ));
             continue;
         };
-        let index = instances[*i].reads.slot(kind, v.vr, &v.name);
+        let index = inst.reads.slot(kind, v.vr, &v.name);
         probes.push((
-            format!("{}.{}", instances[*i].name, name),
+            format!("{}.{name}", inst.name),
             Slot {
                 instance: *i,
                 kind,
@@ -986,23 +1315,5 @@ pub fn build(
             },
         ));
     }
-
-    if !p.0.is_empty() {
-        let n = p.0.len();
-        bail!("{file}: {n} problem(s):\n  - {}", p.0.join("\n  - "));
-    }
-    Ok(Plan {
-        start,
-        stop,
-        step,
-        steps,
-        tolerance: scenario.tolerance,
-        output: scenario.output.clone(),
-        instances,
-        links,
-        sources,
-        columns,
-        probes,
-        warnings,
-    })
+    probes
 }

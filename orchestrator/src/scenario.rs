@@ -38,6 +38,10 @@ pub struct Scenario {
     /// Source-driven inputs are always recorded.
     #[serde(default)]
     pub record: Option<Vec<Spanned<String>>>,
+    /// Inputs left at their start values on purpose (`instance.variable[range]`), so that
+    /// validation does not warn about them; each must be an input that nothing drives.
+    #[serde(default)]
+    pub undriven: Vec<Spanned<String>>,
     /// `"instance.variable" = [v1, v2, ...]`: the Cartesian product is the batch.
     #[serde(default)]
     pub sweep: Option<toml::Table>,
@@ -57,8 +61,8 @@ pub struct Scenario {
 }
 
 /// A variant of a scenario: `extends` names the base file (relative to the variant); every
-/// other key, when present, replaces or amends the base's (connections, sources and the
-/// record list are the base's).
+/// other key, when present, replaces or amends the base's (connections, sources, the record
+/// list and `undriven` are the base's).
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Variant {
@@ -93,7 +97,7 @@ pub struct InstanceSpec {
     /// Path of the .fmu, relative to the scenario file.
     pub fmu: String,
     /// Start values by variable name (nested tables are flattened with dots, so
-    /// `switch.init = "exact"` and `"switch.init" = "exact"` are the same).
+    /// `solver.method = "exact"` and `"solver.method" = "exact"` are the same).
     #[serde(default)]
     pub start: toml::Table,
 }
@@ -267,7 +271,7 @@ impl Scenario {
     }
 }
 
-/// Flattens nested tables with dotted keys: `{switch = {init = "x"}}` -> `"switch.init" = "x"`.
+/// Flattens nested tables with dotted keys: `{solver = {method = "x"}}` -> `"solver.method" = "x"`.
 pub fn flatten(table: &toml::Table) -> Vec<(String, toml::Value)> {
     let mut out = Vec::new();
     fn walk(prefix: &str, t: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
@@ -300,7 +304,7 @@ connections = []
 [[instances]]
 name = "a"
 fmu = "A.fmu"
-start = { k = 2, mode = "euler", switch.init = "exact", "q[2]" = 1.5, v = [1, 2, 3] }
+start = { k = 2, mode = "euler", solver.method = "exact", "q[2]" = 1.5, v = [1, 2, 3] }
 
 [[instances]]
 name = "b"
@@ -308,7 +312,7 @@ fmu = "../B.fmu"
 
 [[sources]]
 type = "minimum_jerk"
-position = "a.x0[1..6]"
+position = "a.r[1..6]"
 relative_to = "b.x[1..6]"
 waypoints = [ { t = 0, pose = [0, 0, 0, 0, 0, 0] }, { t = 1, pose = [0, 0, -0.1, 0, 0, 0] } ]
 
@@ -332,7 +336,7 @@ interpolation = "hold"
             .into_iter()
             .map(|(k, _)| k)
             .collect();
-        assert_eq!(keys, ["k", "mode", "switch.init", "q[2]", "v"]);
+        assert_eq!(keys, ["k", "mode", "solver.method", "q[2]", "v"]);
         assert!(matches!(
             s.sources[0].get_ref(),
             SourceSpec::MinimumJerk { .. }
@@ -368,7 +372,7 @@ interpolation = "hold"
 extends = "base.toml"
 stop = 2.0
 [set.a]
-switch = { init = "ott" }
+solver = { method = "rk4" }
 "k" = 5
 [sweep]
 "a.mode" = ["x", "y"]
@@ -387,10 +391,13 @@ switch = { init = "ott" }
                 .find(|(key, _)| key == k)
                 .map(|(_, v)| v.clone())
         };
-        assert_eq!(get("switch.init"), Some(toml::Value::from("ott")));
+        assert_eq!(get("solver.method"), Some(toml::Value::from("rk4")));
         assert_eq!(get("k"), Some(toml::Value::from(5)));
         assert_eq!(get("mode"), Some(toml::Value::from("euler")));
-        assert_eq!(start.iter().filter(|(k, _)| k == "switch.init").count(), 1);
+        assert_eq!(
+            start.iter().filter(|(k, _)| k == "solver.method").count(),
+            1
+        );
         let sweep = flatten(s.sweep.as_ref().unwrap());
         assert_eq!(sweep.len(), 1);
         assert_eq!(sweep[0].0, "a.mode");

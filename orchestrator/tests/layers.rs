@@ -20,7 +20,12 @@ fn sources(dir: &Path) -> Vec<(String, String)> {
         } else if path.extension().is_some_and(|e| e == "rs") {
             let stem = path.file_stem().unwrap().to_string_lossy().to_string();
             let name = if stem == "mod" {
-                path.parent().unwrap().file_name().unwrap().to_string_lossy().to_string()
+                path.parent()
+                    .unwrap()
+                    .file_name()
+                    .unwrap()
+                    .to_string_lossy()
+                    .to_string()
             } else {
                 stem
             };
@@ -121,7 +126,11 @@ fn the_master_names_no_paper_quantity() {
         for (n, line) in text.lines().enumerate() {
             for word in PAPER_QUANTITIES {
                 if names(line, word) {
-                    found.push(format!("{module}.rs:{}: `{word}` in {}", n + 1, line.trim()));
+                    found.push(format!(
+                        "{module}.rs:{}: `{word}` in {}",
+                        n + 1,
+                        line.trim()
+                    ));
                 }
             }
         }
@@ -132,27 +141,47 @@ fn the_master_names_no_paper_quantity() {
 /// The master's code uses no crate of the layer above, and its manifest depends on none.
 #[test]
 fn the_master_imports_no_layer_above() {
-    let above = ["study", "cosim", "hybrid_controller", "panda_environment", "hybrid", "plant"];
+    let above = [
+        "study",
+        "cosim",
+        "hybrid_controller",
+        "panda_environment",
+        "hybrid",
+        "plant",
+    ];
     for (module, text) in sources(&src_dir()) {
         let code = code(&text);
         for c in above {
-            for pattern in [format!("use {c}::"), format!("{c}::"), format!("extern crate {c}")]
-            {
+            for pattern in [
+                format!("use {c}::"),
+                format!("{c}::"),
+                format!("extern crate {c}"),
+            ] {
                 let hit = code.match_indices(&pattern).any(|(i, _)| {
                     // A path segment starts here, not inside `crate::...::study::` or a word.
-                    i == 0 || !code[..i].ends_with(|ch: char| ch.is_alphanumeric() || ch == '_' || ch == ':')
+                    i == 0
+                        || !code[..i]
+                            .ends_with(|ch: char| ch.is_alphanumeric() || ch == '_' || ch == ':')
                 });
                 assert!(!hit, "{module}.rs uses `{pattern}`");
             }
         }
     }
     let manifest: toml::Table = toml::from_str(
-        &std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"))
-            .unwrap(),
+        &std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")).unwrap(),
     )
     .unwrap();
     let deps = manifest["dependencies"].as_table().unwrap();
-    for c in ["study", "cosim", "hybrid-controller", "panda-environment", "hybrid", "plant", "panda", "contact"] {
+    for c in [
+        "study",
+        "cosim",
+        "hybrid-controller",
+        "panda-environment",
+        "hybrid",
+        "plant",
+        "panda",
+        "contact",
+    ] {
         assert!(!deps.contains_key(c), "orchestrator depends on `{c}`");
     }
 }
@@ -185,7 +214,10 @@ fn the_master_modules_import_in_one_direction() {
             }
         }
     }
-    assert!(mutual.is_empty(), "modules importing each other: {mutual:?}");
+    assert!(
+        mutual.is_empty(),
+        "modules importing each other: {mutual:?}"
+    );
     // Kahn's algorithm: every module must come out.
     let mut pending: BTreeMap<&String, usize> = graph.iter().map(|(m, d)| (m, d.len())).collect();
     let mut done: Vec<&String> = Vec::new();
@@ -216,9 +248,16 @@ fn the_layer_checks_can_fail() {
     ));
     assert_eq!(
         deps,
-        ["master", "plan", "run"].iter().map(|s| s.to_string()).collect()
+        ["master", "plan", "run"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
     );
-    assert!(PAPER_QUANTITIES.iter().any(|w| names("probes: F_ctrl[3]", w)));
+    assert!(
+        PAPER_QUANTITIES
+            .iter()
+            .any(|w| names("probes: F_ctrl[3]", w))
+    );
     assert!(names("c.K_env[3]", "K_env") && !names("c.K_envelope", "K_env"));
     assert!(!names("description.model_identifier", "n.mode"));
 }

@@ -371,3 +371,71 @@ fn a_tunable_parameter_set_mid_run_gives_bit_identical_fmi_and_native_runs() {
         STEPS - CHANGE - 1
     );
 }
+
+/// The paper task (scenarios/paper.toml, first 2 s) with a table source that retunes the
+/// controller's tunable stiffness `Kd[3]` from 500 to 2000 N/m at t = 1 s, a run that only
+/// works if the FMU's `parameters_changed` takes the new gain: FMI mode (the packed FMUs
+/// through the C ABI) and native mode (the same models' `fmi2_slave::Instance`) write
+/// byte-identical results, and the retuning is real (the run differs from the untuned one
+/// after 1 s, not before).
+#[test]
+fn a_scenario_retuning_a_parameter_mid_run_is_bit_identical_in_both_modes() {
+    native::register::<HybridController>();
+    native::register::<PandaEnvironment>();
+    let dir = tempdir();
+    let paper = std::fs::read_to_string(scenarios_dir().join("paper.toml")).unwrap();
+    let base = paper.replacen("stop = 5.0", "stop = 2.0", 1);
+    assert_ne!(base, paper, "paper.toml's stop changed: update this test");
+    let retuned = format!(
+        "{base}\n[[sources]]\ntype = \"table\"\ntarget = \"controller.Kd[3]\"\ninterpolation = \"hold\"\ntime = [0.0, 1.0]\nvalues = [500.0, 2000.0]\n"
+    );
+    let run = |text: &str, name: &str, mode: Mode| -> Vec<u8> {
+        let path = dir.path().join(format!("{name}.toml"));
+        std::fs::write(&path, text).unwrap();
+        let mut s = Scenario::load(&path).unwrap();
+        s.fmu_dir = Some(product_fmu_dir());
+        let fmus = plan::load_fmus(&s).unwrap();
+        let p = plan::build(&s, &fmus, &[], &[]).unwrap();
+        let out = dir.path().join(format!("{name}-{mode:?}"));
+        let r = run::execute(&p, mode, &out, false, &NoHook).unwrap();
+        assert!(r.error.is_none(), "{name} {mode:?}: {:?}", r.error);
+        std::fs::read(out.join("results.csv")).unwrap()
+    };
+    let fmi = run(&retuned, "retuned", Mode::Fmi);
+    let native = run(&retuned, "retuned", Mode::Native);
+    assert!(fmi == native, "FMI and native results differ");
+
+    let (header, rows) = read_csv(&dir.path().join("retuned-Fmi").join("results.csv"));
+    let kd = header
+        .iter()
+        .position(|h| h == "controller.Kd[3]")
+        .expect("recorded");
+    for row in &rows {
+        assert_eq!(
+            row[kd],
+            if row[0] < 1.0 { 500.0 } else { 2000.0 },
+            "t = {}",
+            row[0]
+        );
+    }
+    let plain = run(&base, "plain", Mode::Native);
+    std::fs::write(dir.path().join("plain.csv"), &plain).unwrap();
+    let (h0, untuned) = read_csv(&dir.path().join("plain.csv"));
+    // Compare the columns both runs record (the retuned run records Kd[3] too).
+    let common: Vec<(usize, usize)> = h0
+        .iter()
+        .enumerate()
+        .filter_map(|(i, n)| header.iter().position(|m| m == n).map(|j| (i, j)))
+        .collect();
+    let differs = |k: usize| common.iter().any(|&(i, j)| untuned[k][i] != rows[k][j]);
+    let switch = rows.iter().position(|r| r[0] >= 1.0).unwrap();
+    assert!(
+        (0..=switch).all(|k| !differs(k)),
+        "the runs differ before the retuning"
+    );
+    let after = (switch + 1..rows.len()).filter(|&k| differs(k)).count();
+    assert!(
+        after * 10 > (rows.len() - switch - 1) * 9,
+        "only {after} rows differ after the retuning"
+    );
+}

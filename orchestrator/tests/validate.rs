@@ -39,27 +39,124 @@ fn fails(top: &str, body: &str, needles: &[&str]) {
     }
 }
 
+/// The plan of `body` (as in [`check_with`], the example FMU twice) with `probes`.
+fn plan_of(top: &str, body: &str, probes: &[(usize, String)]) -> Result<plan::Plan, String> {
+    let dir = tempdir();
+    let text = format!(
+        "{HEAD}{top}\n[[instances]]\nname = \"a\"\nfmu = \"{0}\"\n{body}\n[[instances]]\nname = \"b\"\nfmu = \"{0}\"\n",
+        example_fmu().display()
+    );
+    let path = dir.path().join("s.toml");
+    std::fs::write(&path, &text).unwrap();
+    let s = Scenario::load(&path).map_err(|e| format!("{e:#}"))?;
+    let fmus = plan::load_fmus(&s).map_err(|e| format!("{e:#}"))?;
+    plan::build(&s, &fmus, &[], probes).map_err(|e| format!("{e:#}"))
+}
+
+fn undriven_warnings(w: &[String]) -> Vec<&String> {
+    w.iter()
+        .filter(|w| w.contains("driven by no connection"))
+        .collect()
+}
+
+/// Inputs that nothing drives and that have no start value are one warning for the whole
+/// scenario, naming every instance's; `undriven` silences it for the inputs it lists.
 #[test]
-fn a_valid_scenario_warns_about_undriven_inputs_once_per_instance() {
-    let w = check("connections = [\"a.y -> b.u\"]", "").unwrap();
-    assert_eq!(
-        w.iter()
-            .filter(|w| w.contains("driven by no connection"))
-            .count(),
-        1,
-        "{w:?}"
-    );
+fn undriven_inputs_are_one_warning_per_scenario_unless_declared() {
+    let w = check("", "").unwrap();
+    let u = undriven_warnings(&w);
+    assert_eq!(u.len(), 1, "{w:?}");
     assert!(
-        w.iter()
-            .any(|w| w.contains("instance `a`") && w.contains(": u")),
+        u[0].contains("s.toml: ") && u[0].contains("`undriven`") && u[0].ends_with(": a.u, b.u"),
         "{w:?}"
     );
+    let w = check("connections = [\"a.y -> b.u\"]", "").unwrap();
+    let u = undriven_warnings(&w);
+    assert!(u.len() == 1 && u[0].ends_with(": a.u"), "{w:?}");
     // A start value counts as driving an input.
     let w = check("connections = [\"a.y -> b.u\"]", "start.u = 1.0").unwrap();
-    assert!(
-        !w.iter().any(|w| w.contains("driven by no connection")),
-        "{w:?}"
+    assert!(undriven_warnings(&w).is_empty(), "{w:?}");
+    // Declared: silent; the rest is still named.
+    let w = check("undriven = [\"a.u\"]", "").unwrap();
+    let u = undriven_warnings(&w);
+    assert!(u.len() == 1 && u[0].ends_with(": b.u"), "{w:?}");
+    let w = check("undriven = [\"a.u\", \"b.u\"]", "").unwrap();
+    assert!(undriven_warnings(&w).is_empty(), "{w:?}");
+    // Also with a start value (it stays at its start value on purpose).
+    let w = check("undriven = [\"a.u\", \"b.u\"]", "start.u = 1.0").unwrap();
+    assert!(undriven_warnings(&w).is_empty(), "{w:?}");
+}
+
+/// An `undriven` entry must name inputs that nothing drives.
+#[test]
+fn undriven_entries_name_inputs_that_nothing_drives() {
+    fails(
+        "undriven = [\"a.nope\"]",
+        "",
+        &["undriven[1] (", "s.toml:3", "no variable `nope`"],
     );
+    fails(
+        "undriven = [\"zz.u\"]",
+        "",
+        &["undriven[1]", "no instance `zz`"],
+    );
+    fails(
+        "undriven = [\"a.u\", \"a.e\"]",
+        "",
+        &[
+            "undriven[2]",
+            "`a.e[1]` is an output, not an input",
+            "`a.e[2]` is an output",
+        ],
+    );
+    fails(
+        "undriven = [\"a.k\"]",
+        "",
+        &["undriven[1]", "`a.k` is a parameter, not an input"],
+    );
+    fails(
+        "connections = [\"a.y -> b.u\"]\nundriven = [\"b.u\"]",
+        "",
+        &[
+            "undriven[1] (",
+            "s.toml:4",
+            "the input `b.u` is driven by connections[1]",
+        ],
+    );
+    let src = "[[sources]]\ntype = \"constant\"\ntarget = \"a.u\"\nvalue = 1.0\n";
+    let e = check(&format!("undriven = [\"a.u\"]\n{src}"), "").unwrap_err();
+    assert!(e.contains("`a.u` is driven by sources[1]"), "{e}");
+}
+
+/// A variant inherits its base's `undriven` (and cannot set its own).
+#[test]
+fn variants_inherit_undriven() {
+    let dir = tempdir();
+    let base = format!(
+        "{HEAD}undriven = [\"a.u\"]\n[[instances]]\nname = \"a\"\nfmu = \"{}\"\n",
+        example_fmu().display()
+    );
+    std::fs::write(dir.path().join("base.toml"), base).unwrap();
+    let path = write_scenario(
+        dir.path(),
+        "v.toml",
+        "extends = \"base.toml\"\nstop = 2.0\n",
+    );
+    let s = Scenario::load(&path).unwrap();
+    let fmus = plan::load_fmus(&s).unwrap();
+    let p = plan::build(&s, &fmus, &[], &[]).unwrap();
+    assert!(
+        undriven_warnings(&p.warnings).is_empty(),
+        "{:?}",
+        p.warnings
+    );
+    let bad = write_scenario(
+        dir.path(),
+        "bad.toml",
+        "extends = \"base.toml\"\nundriven = []\n",
+    );
+    let e = format!("{:#}", Scenario::load(&bad).unwrap_err());
+    assert!(e.contains("undriven"), "{e}");
 }
 
 #[test]
@@ -179,6 +276,105 @@ fn sources_drive_inputs_of_the_right_type() {
         table,
         "",
         &["sources[1]", "`time` and `values` need the same"],
+    );
+}
+
+/// Probes are read slots named `instance.variable`; an instance index out of range, an
+/// unknown variable and a String are problems naming the probe.
+#[test]
+fn probes_are_validated_like_the_scenario() {
+    let probes = |list: &[(usize, &str)]| -> Vec<(usize, String)> {
+        list.iter().map(|(i, n)| (*i, n.to_string())).collect()
+    };
+    let p = plan_of(
+        "",
+        "",
+        &probes(&[(0, "y"), (1, "steps"), (1, "k"), (0, "y")]),
+    )
+    .unwrap();
+    let names: Vec<&str> = p.probes.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["a.y", "b.steps", "b.k", "a.y"]);
+    assert_eq!(p.probes[0].1, p.probes[3].1, "one read slot per variable");
+    assert_eq!(p.probes[1].1.kind, plan::Kind::Int);
+    let e = plan_of("", "", &probes(&[(2, "y"), (0, "nope"), (1, "label")])).unwrap_err();
+    for needle in [
+        "3 problem(s)",
+        "probes[1] (instance 2, `y`): no instance 2; the scenario has 2",
+        "probes[2] (instance 0, `nope`): no variable `nope` in instance `a`",
+        "probes[3] (instance 1, `label`): `b.label` is a String",
+    ] {
+        assert!(e.contains(needle), "`{needle}` missing in:\n{e}");
+    }
+}
+
+/// Sources drive tunable parameters (their value at t_0 becoming the start value), not fixed
+/// ones; a driven parameter takes no start value and no `relative_to`.
+#[test]
+fn sources_drive_tunable_parameters() {
+    let table = |target: &str| {
+        format!(
+            "[[sources]]\ntype = \"table\"\ntarget = \"{target}\"\ntime = [0.0, 0.5]\nvalues = [1.5, 3.0]\ninterpolation = \"hold\"\n"
+        )
+    };
+    let p = plan_of(&table("a.k"), "", &[]).unwrap();
+    let a = &p.instances[0];
+    let k = a
+        .starts
+        .iter()
+        .find(|s| s.name == "k")
+        .expect("k's start value");
+    assert_eq!(k.value, fmi2_slave::Scalar::Real(1.5));
+    assert!(p.columns.iter().any(|c| c.name == "a.k"));
+    assert_eq!(p.sources[0].target_names, ["a.k"]);
+    // Integer and Boolean tunable parameters through a constant.
+    let constant = "[[sources]]\ntype = \"constant\"\ntarget = \"b.substeps\"\nvalue = 3\n\
+                    [[sources]]\ntype = \"constant\"\ntarget = \"b.active\"\nvalue = false\n";
+    let p = plan_of(constant, "", &[]).unwrap();
+    let b = &p.instances[1].starts;
+    assert!(
+        b.iter()
+            .any(|s| s.name == "substeps" && s.value == fmi2_slave::Scalar::Integer(3))
+            && b.iter()
+                .any(|s| s.name == "active" && s.value == fmi2_slave::Scalar::Boolean(false)),
+        "{b:?}"
+    );
+
+    fails(
+        &table("a.y0"),
+        "",
+        &[
+            "sources[1] (",
+            "s.toml:3",
+            "`a.y0` is a fixed parameter, settable only before initialization; a source drives inputs and tunable parameters",
+        ],
+    );
+    fails(
+        &table("a.e[1]"),
+        "",
+        &["`a.e[1]` is an output; a source drives inputs and tunable parameters"],
+    );
+    fails(
+        &table("a.k"),
+        "start.k = 2.0",
+        &[
+            "sources[1]",
+            "the tunable parameter `a.k` also has a start value (instances[1] (`a`).start.\"k\")",
+        ],
+    );
+    let mj = "[[sources]]\ntype = \"minimum_jerk\"\nposition = \"a.k\"\nrelative_to = \"b.y\"\nwaypoints = [{ t = 0, pose = [0] }, { t = 1, pose = [1] }]\n";
+    fails(
+        mj,
+        "",
+        &["sources[1]", "relative_to = \"b.y\": `a.k` is a parameter"],
+    );
+    let twice = format!("{}{}", table("a.k"), table("a.k"));
+    fails(
+        &twice,
+        "",
+        &[
+            "sources[2]",
+            "the parameter `a.k` is driven twice (also by sources[1])",
+        ],
     );
 }
 
@@ -318,9 +514,6 @@ fn toml_errors_name_the_line_and_unknown_keys() {
     let p = write_scenario(dir.path(), "bad2.toml", "stop = 1.0\nstep = = 0.01\n");
     let e = format!("{:#}", Scenario::load(&p).unwrap_err());
     assert!(e.contains("line 2"), "{e}");
-    let o = cosim(&["check", p.to_str().unwrap()]);
-    assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("line 2"));
 }
 
 #[test]

@@ -86,8 +86,7 @@ pub(super) fn run_row(run: &RunOutcome) -> RunRow {
             .split_once('.')
             .is_some_and(|(_, local)| super::MODES.contains(&local));
         if !is_mode {
-            row.values
-                .insert(k.clone(), orchestrator::batch::show(v));
+            row.values.insert(k.clone(), orchestrator::batch::show(v));
         }
     }
     if let Ok(tr) = Trace::read(&run.dir.join("results.csv")) {

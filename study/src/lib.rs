@@ -23,8 +23,8 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
+use fmi2_slave::Scalar;
 use orchestrator::batch::{self, SweepOptions};
-use orchestrator::description::Start;
 use orchestrator::fmu::Fmu;
 use orchestrator::hook::Hook;
 use orchestrator::plan;
@@ -321,7 +321,11 @@ fn modes(
         .map(|&m| {
             let swept = values
                 .iter()
-                .find(|(k, _)| k.strip_prefix(name.as_str()).and_then(|k| k.strip_prefix('.')) == Some(m))
+                .find(|(k, _)| {
+                    k.strip_prefix(name.as_str())
+                        .and_then(|k| k.strip_prefix('.'))
+                        == Some(m)
+                })
                 .map(|(_, v)| v.clone());
             let set = starts.iter().find(|(k, _)| k == m).map(|(_, v)| v.clone());
             let item = match swept.or(set) {
@@ -333,7 +337,7 @@ fn modes(
                     .and_then(|v| {
                         let ty = fmu.description.enum_type(v)?;
                         match v.start.as_ref()? {
-                            Start::Integer(i) => ty.item_of(*i).map(str::to_string),
+                            Scalar::Integer(i) => ty.item_of(*i).map(str::to_string),
                             _ => None,
                         }
                     })

@@ -25,11 +25,11 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use fmi2_slave::Model;
-use orchestrator::description::{Causality, Start};
+use fmi2_slave::{Model, Scalar};
+use orchestrator::description::Causality;
 use orchestrator::fmu::Fmu;
 use orchestrator::hook::{Hook, Probes};
-use orchestrator::plan::{Plan, Value};
+use orchestrator::plan::Plan;
 use orchestrator::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 
@@ -119,10 +119,10 @@ fn rate_max(plan: &Plan, controller: usize) -> Option<f64> {
     let inst = &plan.instances[controller];
     let started = inst.starts.iter().find(|s| s.name == "tau.rate_max");
     match started.map(|s| &s.value) {
-        Some(Value::Real(x)) => Some(*x),
+        Some(Scalar::Real(x)) => Some(*x),
         Some(_) => None,
         None => match inst.fmu.description.variable("tau.rate_max")?.start {
-            Some(Start::Real(x)) => Some(x),
+            Some(Scalar::Real(x)) => Some(x),
             _ => None,
         },
     }
@@ -210,8 +210,8 @@ pub fn evaluate(sig: &Signals) -> Metrics {
     };
     let mut m = Metrics::default();
     for i in 0..6 {
-        m.rms_p[i] = get("p", i + 1)
-            .map(|p| (p.iter().map(|x| x * x).sum::<f64>() / p.len() as f64).sqrt());
+        m.rms_p[i] =
+            get("p", i + 1).map(|p| (p.iter().map(|x| x * x).sum::<f64>() / p.len() as f64).sqrt());
         let (Some(adm), Some(f)) = (get("adm", i + 1), get("F_ctrl", i + 1)) else {
             continue;
         };
@@ -326,7 +326,11 @@ mod tests {
         assert_eq!(m.force_jump_max, Some(3.0));
         assert_eq!(m.force_overshoot_abs, Some(2.0));
         assert_eq!(m.force_overshoot, Some(0.2));
-        assert_eq!(m.torque_rate_saturations, Some(3), "tau[1] twice, tau[2] once");
+        assert_eq!(
+            m.torque_rate_saturations,
+            Some(3),
+            "tau[1] twice, tau[2] once"
+        );
         let (_, row) = summary_fields(&SwitchMetrics.summary(&m)).unwrap();
         assert_eq!(row[0], "2.5");
         assert_eq!(row[6], "2");

@@ -74,6 +74,7 @@ pub mod logging;
 mod model;
 #[cfg(feature = "pack")]
 pub mod pack;
+mod scalar;
 pub mod state;
 mod variables;
 mod xml;
@@ -85,6 +86,7 @@ pub use html::documentation;
 pub use instance::{CallError, CallResult, Instance, MAX_VALUE_REFERENCE, TIME_TOLERANCE};
 pub use logging::{Logger, Record};
 pub use model::{DefaultExperiment, Experiment, Model, ModelError, StepError};
+pub use scalar::Scalar;
 pub use state::{Function, State};
 pub use variables::{
     Causality, EnumType, FmiEnum, Initial, Table, Type, Unit, Value, Variability, Variable, Vars,
