@@ -1,7 +1,6 @@
 //! Sweeps: the same summary whatever --jobs, shards merged equal to the unsharded sweep
 //! byte for byte, merge refusing incomplete or overlapping shards.
 
-#[path = "../../orchestrator/tests/common/mod.rs"]
 mod common;
 
 use std::path::Path;

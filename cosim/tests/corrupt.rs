@@ -1,7 +1,6 @@
 //! Missing and corrupt FMUs give clear errors, not panics: not a zip, truncated, no
 //! modelDescription.xml, changed GUID, binary removed, a symbol missing.
 
-#[path = "../../orchestrator/tests/common/mod.rs"]
 mod common;
 
 use std::path::Path;

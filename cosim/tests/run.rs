@@ -2,7 +2,6 @@
 //! through FMI: closed-form response, results.csv and run.json shapes, metrics that degrade
 //! to null, an FMU failure in mid-run.
 
-#[path = "../../orchestrator/tests/common/mod.rs"]
 mod common;
 
 use common::*;

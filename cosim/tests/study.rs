@@ -5,7 +5,6 @@
 //! four new methods keep it continuous (aim i), and the proposed n law (eq. 22) takes n = 1,
 //! intermediate levels and n = 0 over the variable-stiffness task.
 
-#[path = "../../orchestrator/tests/common/mod.rs"]
 mod common;
 
 use serde_json::Value;

@@ -113,8 +113,9 @@ fn names(line: &str, word: &str) -> bool {
     line.match_indices(word).any(|(i, _)| {
         let before = line[..i].chars().next_back();
         let after = line[i + word.len()..].chars().next();
-        !(word.starts_with(part) && before.is_some_and(part))
-            && !(word.ends_with(part) && after.is_some_and(part))
+        let glued_before = word.starts_with(part) && before.is_some_and(part);
+        let glued_after = word.ends_with(part) && after.is_some_and(part);
+        !glued_before && !glued_after
     })
 }
 

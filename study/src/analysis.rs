@@ -349,7 +349,7 @@ pub(super) fn tuning_study(
     }
     for r in &readings {
         // One panel per environment, one series per duty cycle.
-        let mut by_k: Vec<(f64, Vec<(String, Vec<(f64, f64)>)>)> = Vec::new();
+        let mut by_k: Vec<figures::OptimaPanel> = Vec::new();
         for g in &r.groups {
             let series = (format!("n = {}", g.n), g.optimum.clone());
             match by_k.iter_mut().find(|(k, _)| *k == g.k) {

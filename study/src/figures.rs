@@ -245,7 +245,7 @@ pub fn stiffness(out: &Path, runs: &[&RunOutcome]) -> Result<Drawn> {
             tr.time()?,
             tr.col("controller.K_hat[3]")?,
         ));
-        n.push(step(&l, tr.time()?, tr.col("controller.n[3]")?));
+        n.push(step(l, tr.time()?, tr.col("controller.n[3]")?));
     }
     let fig = Figure {
         title: "Stiffness for the n law: plant input vs on-line estimate".into(),
@@ -357,13 +357,17 @@ pub fn tuning_responses(
     )
 }
 
+/// One panel of Fig. 8: an environment's stiffness K and, per duty cycle (the series
+/// label), the optimal periods (m, delta_opt).
+pub type OptimaPanel = (f64, Vec<(String, Vec<(f64, f64)>)>);
+
 /// Fig. 8: the optimal delta per inertia for one reading of eq. 18, one panel per
 /// environment (a series per duty cycle), with the pooled fit of eq. 17 (its slope, the
 /// intercept of the pooled fit) and the paper's law through (m0, delta0).
 pub fn tuning_optimum(
     out: &Path,
     reading: &str,
-    by_k: &[(f64, Vec<(String, Vec<(f64, f64)>)>)],
+    by_k: &[OptimaPanel],
     fit: Option<PowerLaw>,
     t: &super::TuningSpec,
 ) -> Result<Drawn> {

@@ -100,16 +100,6 @@ pub fn rewrite_fmu(dest: &Path, f: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>) ->
     dest.to_path_buf()
 }
 
-/// Runs the built `cosim` binary (in the tests of the `cosim` package, which builds it).
-pub fn cosim(args: &[&str]) -> std::process::Output {
-    let exe = option_env!("CARGO_BIN_EXE_cosim")
-        .expect("the cosim binary is built for the tests of the cosim package only");
-    Command::new(exe)
-        .args(args)
-        .output()
-        .expect("running cosim")
-}
-
 /// Reads a results.csv: header names (quotes stripped) and rows of numbers.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
