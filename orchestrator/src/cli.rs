@@ -221,7 +221,7 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
                 runs = all.len();
             }
             println!(
-                "{}: ok ({} instances, {} connections, {} source-driven inputs, {} recorded variables, {} steps, {} run(s))",
+                "{}: ok ({} instances, {} connections, {} source-driven variables, {} recorded variables, {} steps, {} run(s))",
                 scenario.display(),
                 p.instances.len(),
                 p.links.len(),

@@ -34,7 +34,7 @@ pub struct Scenario {
     pub connections: Vec<Spanned<String>>,
     #[serde(default)]
     pub sources: Vec<Spanned<SourceSpec>>,
-    /// Recorded variables (default: every connected variable and every source-driven input).
+    /// Recorded variables (default: every connected variable and every source-driven variable).
     /// Source-driven inputs are always recorded.
     #[serde(default)]
     pub record: Option<Vec<Spanned<String>>>,
