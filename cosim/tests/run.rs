@@ -160,7 +160,7 @@ fn check_and_info_describe_without_running() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(
-        text.contains("ok (2 instances, 1 connections, 1 source-driven inputs"),
+        text.contains("ok (2 instances, 1 connections, 1 source-driven variables"),
         "{text}"
     );
     let warn = String::from_utf8_lossy(&o.stderr);
