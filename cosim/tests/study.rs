@@ -7,7 +7,8 @@
 
 mod common;
 
-use serde_json::Value;
+use study::analysis::RunRow;
+use study::report::StudySummary;
 
 #[test]
 fn quick_study_has_the_summary_shape_and_the_papers_claims() {
@@ -29,68 +30,63 @@ fn quick_study_has_the_summary_shape_and_the_papers_claims() {
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
 
-    let s: Value =
+    // summary.json reads back as the typed summary the study wrote (an unknown or misspelt
+    // field would fail here, not become null).
+    let s: StudySummary =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(s["a_paper"], 0.68);
-    assert!(
-        s["a_fit"].as_f64().is_some_and(f64::is_finite),
-        "a_fit: {}",
-        s["a_fit"]
-    );
-    let runs = s["runs"].as_array().unwrap();
+    assert_eq!(s.a_paper, 0.68);
+    assert!(s.quick);
+    assert!(s.a_fit.is_some_and(f64::is_finite), "a_fit: {:?}", s.a_fit);
+    let runs = &s.runs;
     // paper 1 + matrix 10 + n_law 2 + stiffness 2 + delta 2 (quick).
     assert_eq!(runs.len(), 17, "{runs:#?}");
     for r in runs {
-        assert_eq!(r["status"], "ok", "{r}");
-        for k in ["name", "switch.init", "delta.mode", "n.mode", "n.stiffness"] {
-            assert!(r[k].as_str().is_some_and(|v| !v.is_empty()), "{k} in {r}");
+        assert_eq!(r.status, "ok", "{r:?}");
+        for v in [
+            &r.name,
+            &r.switch_init,
+            &r.delta_mode,
+            &r.n_mode,
+            &r.n_stiffness,
+        ] {
+            assert!(!v.is_empty(), "{r:?}");
         }
-        for k in ["rms_p_z", "wall_s", "n_z_min", "n_z_max"] {
-            assert!(r[k].as_f64().is_some_and(f64::is_finite), "{k} in {r}");
+        for v in [r.rms_p_z, Some(r.wall_s), r.n_z_min, r.n_z_max] {
+            assert!(v.is_some_and(f64::is_finite), "{r:?}");
         }
     }
 
     // Aim (i): every ott run jumps more than every run of the new methods, by far.
-    let matrix: Vec<&Value> = runs
-        .iter()
-        .filter(|r| r["experiment"] == "matrix")
-        .collect();
-    let jump = |r: &Value| r["max_force_jump_z"].as_f64().expect("the z DoF switched");
+    let matrix: Vec<&RunRow> = runs.iter().filter(|r| r.experiment == "matrix").collect();
+    let jump = |r: &RunRow| r.max_force_jump_z.expect("the z DoF switched");
     let ott_min = matrix
         .iter()
-        .filter(|r| r["switch.init"] == "ott")
+        .filter(|r| r.switch_init == "ott")
         .map(|r| jump(r))
         .fold(f64::INFINITY, f64::min);
     let new_max = matrix
         .iter()
-        .filter(|r| r["switch.init"] != "ott")
+        .filter(|r| r.switch_init != "ott")
         .map(|r| jump(r))
         .fold(0.0, f64::max);
-    assert_eq!(
-        matrix.iter().filter(|r| r["switch.init"] != "ott").count(),
-        8
-    );
+    assert_eq!(matrix.iter().filter(|r| r.switch_init != "ott").count(), 8);
     assert!(
         ott_min > 10.0 * new_max,
         "ott {ott_min} N vs new methods {new_max} N"
     );
 
     // The proposed n law over the task: 1 on the stiff part, intermediate, 0 in free space.
-    let paper = runs.iter().find(|r| r["name"] == "paper/paper").unwrap();
-    assert_eq!(paper["n.mode"], "proposed");
-    assert_eq!(paper["n_z_min"], 0.0);
-    assert_eq!(paper["n_z_max"], 1.0);
-    assert!(
-        paper["n_z_intermediate_fraction"].as_f64().unwrap() > 0.05,
-        "{paper}"
-    );
+    let paper = runs.iter().find(|r| r.name == "paper/paper").unwrap();
+    assert_eq!(paper.n_mode, "proposed");
+    assert_eq!(paper.n_z_min, Some(0.0));
+    assert_eq!(paper.n_z_max, Some(1.0));
+    assert!(paper.n_z_intermediate_fraction.unwrap() > 0.05, "{paper:?}");
 
     // The report links every figure, and every figure is an SVG file.
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
-    let figures = s["figures"].as_array().unwrap();
+    let figures = &s.figures;
     assert!(figures.len() >= 8, "{figures:?}");
     for f in figures {
-        let f = f.as_str().unwrap();
         assert!(
             report.contains(&format!("]({f})")),
             "report.md does not link {f}"
