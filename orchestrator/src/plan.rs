@@ -367,6 +367,9 @@ pub fn build(
     let mut p = Problems::default();
     let mut warnings = Vec::new();
     let grid = time_grid(scenario, &mut p);
+    if let Err(e) = output_name(scenario) {
+        p.push(e);
+    }
     let mut instances = instances(scenario, fmus, grid.step, &mut p, &mut warnings);
     let given_start = start_values(scenario, overrides, &mut instances, &mut p);
     let mut driven = Drivers::new();
@@ -421,12 +424,22 @@ struct Grid {
     steps: u64,
 }
 
-/// `start`, `stop`, `step`: a positive step and a whole number of steps.
+/// The most steps a run may have: up to 2^53 the step index `k` and `t_k = start + k * step`
+/// are exact in f64 (beyond, the grid is not the one asked for). The output-size ceiling
+/// (`run::Limits`) refuses far fewer steps than this for any run that records.
+pub const MAX_STEPS: u64 = 1 << 53;
+
+/// `start`, `stop`, `step`: finite times, a positive step and a whole number of steps, at
+/// most [`MAX_STEPS`] (the conversion of (stop - start) / step to u64 is checked).
 fn time_grid(scenario: &Scenario, p: &mut Problems) -> Grid {
     let file = scenario.path.display();
     let (start, stop, step) = (scenario.start, scenario.stop, scenario.step);
     let mut steps = 0;
-    if !(step > 0.0 && step.is_finite()) {
+    if !start.is_finite() || !stop.is_finite() {
+        p.push(format!(
+            "{file}: `start` = {start} and `stop` = {stop} must be finite numbers"
+        ));
+    } else if !(step > 0.0 && step.is_finite()) {
         p.push(format!("{file}: `step` = {step} must be a positive number"));
     } else if stop.partial_cmp(&start) != Some(std::cmp::Ordering::Greater) {
         p.push(format!(
@@ -434,19 +447,76 @@ fn time_grid(scenario: &Scenario, p: &mut Problems) -> Grid {
         ));
     } else {
         let n = ((stop - start) / step).round();
-        if (start + n * step - stop).abs() > 1e-9 * step.max(stop.abs()) {
+        if !(n.is_finite() && n <= MAX_STEPS as f64) {
+            p.push(format!(
+                "{file}: `stop` - `start` = {} is {n:e} steps of {step}, more than the {MAX_STEPS} \
+                 (2^53) a run can have",
+                stop - start
+            ));
+        } else if (start + n * step - stop).abs() > 1e-9 * step.max(stop.abs()) {
             p.push(format!(
                 "{file}: `stop` - `start` = {} is not a whole number of steps of {step}",
                 stop - start
             ));
+        } else {
+            // Finite, whole and in 0..=2^53: exact as u64.
+            steps = n as u64;
         }
-        steps = n as u64;
     }
     Grid {
         start,
         stop,
         step,
         steps,
+    }
+}
+
+/// The files a run writes next to its results (`run.json`, `metrics.json`), and those a
+/// sweep writes next to its runs (`summary.csv`, `sweep.json`, `runs/`): no `output` may
+/// take their names.
+pub const RUN_FILES: [&str; 2] = ["run.json", "metrics.json"];
+pub const SWEEP_FILES: [&str; 3] = ["summary.csv", "sweep.json", "runs"];
+
+/// `output`: a plain file name inside the output directory: not empty, no path separator
+/// (`/`, `\`), no `:` (a drive on Windows), no `..`, at most 255 bytes, and none of the
+/// run's own files ([`RUN_FILES`], and [`SWEEP_FILES`] when the scenario has a sweep;
+/// compared ignoring case, for case-insensitive file systems). So no run writes outside
+/// `--out` or over its own files.
+pub fn output_name(scenario: &Scenario) -> Result<(), String> {
+    let name = scenario.output.as_str();
+    let at = scenario
+        .output_at
+        .clone()
+        .unwrap_or_else(|| scenario.origin.display().to_string());
+    let why = if name.is_empty() {
+        Some("is empty".to_string())
+    } else if name.contains(['/', '\\', ':', '\0']) {
+        Some("contains a path separator (`/`, `\\`, `:` or NUL)".into())
+    } else if name.contains("..") {
+        Some("contains `..`".into())
+    } else if name == "." {
+        Some("is `.`, the output directory itself".into())
+    } else if name.len() > 255 {
+        Some(format!("is {} bytes long, more than 255", name.len()))
+    } else {
+        let own = RUN_FILES
+            .iter()
+            .chain(if scenario.sweep.is_some() {
+                &SWEEP_FILES[..]
+            } else {
+                &[]
+            })
+            .find(|f| f.eq_ignore_ascii_case(name));
+        own.map(|f| format!("is `{f}`, a file the run writes itself"))
+    };
+    match why {
+        None => Ok(()),
+        Some(why) => {
+            let shown: String = name.chars().take(80).collect();
+            Err(format!(
+                "{at}: output = {shown:?} {why}; `output` is a file name inside --out, e.g. \"results.csv\""
+            ))
+        }
     }
 }
 

@@ -58,6 +58,25 @@ pub struct Scenario {
     /// path relative to the scenario.
     #[serde(skip)]
     pub fmu_dir: Option<PathBuf>,
+    /// `file:line` of the `output` key that set [`Scenario::output`] (the variant's, when a
+    /// variant sets it); `None` when it is the default.
+    #[serde(skip)]
+    pub output_at: Option<String>,
+}
+
+/// Only the `output` key of a file, with its span (for [`Scenario::output_at`]).
+#[derive(Deserialize)]
+struct OutputKey {
+    #[serde(default)]
+    output: Option<Spanned<String>>,
+}
+
+/// `file:line` of the `output` key of `text`, if it has one.
+fn output_at(text: &str, path: &Path) -> Option<String> {
+    let key: OutputKey = toml::from_str(text).ok()?;
+    let start = key.output?.span().start;
+    let line = text[..start.min(text.len())].matches('\n').count() + 1;
+    Some(format!("{}:{line}", path.display()))
 }
 
 /// A variant of a scenario: `extends` names the base file (relative to the variant); every
@@ -188,6 +207,9 @@ impl Scenario {
                 .with_context(|| format!("{}: in the scenario it extends", path.display()))?;
             s.apply(&variant)
                 .with_context(|| format!("{}: `set`", path.display()))?;
+            if variant.output.is_some() {
+                s.output_at = output_at(text, path);
+            }
             s.origin = path.to_path_buf();
             return Ok(s);
         }
@@ -197,6 +219,7 @@ impl Scenario {
         s.path = path.to_path_buf();
         s.origin = path.to_path_buf();
         s.text = text.to_string();
+        s.output_at = output_at(text, path);
         Ok(s)
     }
 
