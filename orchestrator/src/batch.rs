@@ -19,7 +19,7 @@ use toml::Value as Toml;
 use crate::fmu::Fmu;
 use crate::hook::{Hook, summary_fields};
 use crate::plan;
-use crate::run::{self, Mode, RunMetrics};
+use crate::run::{self, Limits, Mode, RunMetrics};
 use crate::scenario::{Scenario, flatten};
 
 /// A shard `K/N` (1 <= K <= N).
@@ -102,33 +102,177 @@ fn sanitize(s: &str) -> String {
         .collect()
 }
 
-/// The Cartesian product, the first parameter varying slowest.
-pub fn runs(params: &[(String, Vec<Toml>)]) -> Vec<RunSpec> {
-    let total: usize = params.iter().map(|(_, v)| v.len()).product();
-    (0..total)
-        .map(|index| {
-            let mut rest = index;
-            let mut values = vec![(String::new(), Toml::Boolean(false)); params.len()];
-            for (p, (key, list)) in params.iter().enumerate().rev() {
-                values[p] = (key.clone(), list[rest % list.len()].clone());
-                rest /= list.len();
-            }
-            let name = values
-                .iter()
-                .map(|(k, v)| {
-                    let short = k.split_once('.').map_or(k.as_str(), |x| x.1);
-                    sanitize(&format!("{short}={}", show(v)))
-                })
-                .collect::<Vec<_>>()
-                .join("_");
-            RunSpec {
-                index,
-                name,
-                values,
-            }
+/// The most bytes of a run's name (the sanitized `key=value` pairs): longer names are cut, so
+/// that `runs/<index>-<name>/` stays a valid directory name (the index keeps it unique).
+pub const MAX_NAME_BYTES: usize = 120;
+
+/// The number of runs: the product of the list lengths, checked (an error naming the
+/// lengths when it does not fit in 64 bits, never a wrap).
+pub fn count(params: &[(String, Vec<Toml>)]) -> Result<u64> {
+    params
+        .iter()
+        .try_fold(1u64, |n, (_, v)| n.checked_mul(v.len() as u64))
+        .ok_or_else(|| {
+            let lengths: Vec<String> = params.iter().map(|(_, v)| v.len().to_string()).collect();
+            anyhow::anyhow!(
+                "the sweep has {} runs (the product of its list lengths), more than 2^64",
+                lengths.join(" x ")
+            )
         })
-        .collect()
 }
+
+/// The run of index `index` (< [`count`]) of the Cartesian product, the first parameter
+/// varying slowest; computed alone, so that no caller needs the whole list.
+pub fn spec(params: &[(String, Vec<Toml>)], index: usize) -> RunSpec {
+    let mut rest = index;
+    let mut values = vec![(String::new(), Toml::Boolean(false)); params.len()];
+    for (p, (key, list)) in params.iter().enumerate().rev() {
+        values[p] = (key.clone(), list[rest % list.len()].clone());
+        rest /= list.len();
+    }
+    let mut name = values
+        .iter()
+        .map(|(k, v)| {
+            let short = k.split_once('.').map_or(k.as_str(), |x| x.1);
+            sanitize(&format!("{short}={}", show(v)))
+        })
+        .collect::<Vec<_>>()
+        .join("_");
+    // Sanitized names are ASCII: any byte is a char boundary.
+    name.truncate(MAX_NAME_BYTES);
+    RunSpec {
+        index,
+        name,
+        values,
+    }
+}
+
+/// Every run of the Cartesian product, the first parameter varying slowest. It materialises
+/// them all: call it only for a sweep whose [`count`] was checked against a ceiling
+/// ([`validate`] does); it panics when the count does not fit in memory's index type.
+pub fn runs(params: &[(String, Vec<Toml>)]) -> Vec<RunSpec> {
+    let total = count(params)
+        .ok()
+        .and_then(|n| usize::try_from(n).ok())
+        .expect("batch::runs of a sweep whose run count was not checked (batch::count)");
+    (0..total).map(|index| spec(params, index)).collect()
+}
+
+/// A sweep checked before it starts ([`validate`]).
+#[derive(Clone, Debug)]
+pub struct Checked {
+    /// All runs, and those of the shard.
+    pub total: usize,
+    pub selected: usize,
+    /// What the selected runs write in all (their [`run::Estimate`]s, summary.csv and
+    /// sweep.json), and the most one run keeps in memory.
+    pub output_bytes: u64,
+    pub run_memory_bytes: u64,
+    /// The warnings of run 0's plan.
+    pub warnings: Vec<String>,
+}
+
+/// Checks a sweep before it starts, in this order: the run count (checked product) against
+/// `limits.max_runs` (before any run is built, so a 2^64-run sweep is refused at once),
+/// every run's plan (cheap: no FMU is instantiated), then the output of the runs of `shard`
+/// against `limits.max_output_bytes` and one run's memory against `limits.max_memory_bytes`.
+/// `metric_columns` is the number of the hook's summary columns.
+pub fn validate(
+    scenario: &Scenario,
+    fmus: &[Arc<Fmu>],
+    probes: &[(usize, String)],
+    shard: Option<Shard>,
+    metric_columns: usize,
+    limits: &Limits,
+) -> Result<Checked> {
+    let params = parameters(scenario)?;
+    let total = count(&params)?;
+    if total > limits.max_runs {
+        bail!(
+            "{}: the sweep has {total} runs ({} values), more than --max-runs = {}; shrink the \
+             [sweep] lists, split it with --shard (each shard still checks every run) or \
+             raise --max-runs",
+            scenario.origin.display(),
+            params
+                .iter()
+                .map(|(_, v)| v.len().to_string())
+                .collect::<Vec<_>>()
+                .join(" x "),
+            limits.max_runs
+        );
+    }
+    let total = usize::try_from(total).context("the run count does not fit this machine")?;
+    // summary.csv: a row per run (index, name, values, status, metrics); sweep.json: the
+    // values once.
+    let longest: Vec<u64> = params
+        .iter()
+        .map(|(_, v)| {
+            v.iter()
+                .map(|x| show(x).len() as u64 + 3)
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let row_bytes = 64
+        + MAX_NAME_BYTES as u64
+        + longest.iter().sum::<u64>()
+        + metric_columns as u64 * crate::recorder::MAX_CELL_BYTES;
+    let sweep_json: u64 = params
+        .iter()
+        .map(|(k, v)| {
+            k.len() as u64 + 64 + v.iter().map(|x| show(x).len() as u64 + 16).sum::<u64>()
+        })
+        .sum::<u64>()
+        + 1024;
+    let mut output_bytes: u64 = sweep_json;
+    let mut run_memory_bytes = 0;
+    let mut selected = 0;
+    let mut warnings = Vec::new();
+    for index in 0..total {
+        let r = spec(&params, index);
+        let p = plan::build(scenario, fmus, &r.values, probes)
+            .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
+        if index == 0 {
+            warnings.clone_from(&p.warnings);
+        }
+        if shard.is_none_or(|s| s.contains(index)) {
+            let e = run::estimate(&p).with_context(|| format!("sweep run {index}"))?;
+            limits
+                .check_run(&e)
+                .with_context(|| format!("sweep run {index} ({})", r.name))?;
+            run_memory_bytes = run_memory_bytes.max(e.memory_bytes);
+            output_bytes = output_bytes
+                .saturating_add(e.output_bytes())
+                .saturating_add(row_bytes);
+            selected += 1;
+            // The sum only grows: refuse as soon as it is over (without building the rest).
+            if output_bytes > limits.max_output_bytes {
+                let runs = shard.map_or(total, |s| (total + s.n - s.k) / s.n);
+                let (so_far, each) = (run::show_bytes(output_bytes), e.output_bytes());
+                bail!(
+                    "{}: the sweep of {runs} runs would write up to {} or more ({so_far} after \
+                     {selected} of them; one run writes up to {}: its results, run.json and \
+                     metrics.json), more than --max-output-bytes = {}; shorten the runs, shrink \
+                     the sweep, split it with --shard or raise --max-output-bytes",
+                    scenario.origin.display(),
+                    run::show_bytes(each.saturating_mul(runs as u64)),
+                    run::show_bytes(each),
+                    run::show_bytes(limits.max_output_bytes)
+                );
+            }
+        }
+    }
+    Ok(Checked {
+        total,
+        selected,
+        output_bytes,
+        run_memory_bytes,
+        warnings,
+    })
+}
+
+/// The most worker threads of a sweep (`--jobs`).
+pub const MAX_JOBS: usize = 256;
 
 fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n']) {
@@ -168,8 +312,8 @@ pub struct SweepReport<M> {
     pub metrics: Vec<(usize, Option<RunMetrics<M>>)>,
 }
 
-/// Runs the sweep of `scenario` into `out`; `hook` adds its probes to every run and its
-/// summary columns to summary.csv.
+/// Runs the sweep of `scenario` into `out` with the default [`Limits`]; `hook` adds its
+/// probes to every run and its summary columns to summary.csv.
 pub fn sweep<H: Hook>(
     scenario: &Scenario,
     fmus: &[Arc<Fmu>],
@@ -177,24 +321,40 @@ pub fn sweep<H: Hook>(
     opts: &SweepOptions,
     hook: &H,
 ) -> Result<SweepReport<H::Metrics>> {
+    sweep_limited(scenario, fmus, out, opts, &Limits::default(), hook)
+}
+
+/// [`sweep`] within `limits`: [`validate`] refuses it before any file is written when it is
+/// too large; the worker threads are `opts.jobs` at most [`MAX_JOBS`] and the runs of the
+/// shard (and their memory at most `limits.max_memory_bytes` together).
+pub fn sweep_limited<H: Hook>(
+    scenario: &Scenario,
+    fmus: &[Arc<Fmu>],
+    out: &Path,
+    opts: &SweepOptions,
+    limits: &Limits,
+    hook: &H,
+) -> Result<SweepReport<H::Metrics>> {
     let params = parameters(scenario)?;
-    let all = runs(&params);
     let probes = hook.probes(scenario, fmus);
     let (metric_columns, empty_metrics) = summary_fields(&H::Summary::default())?;
     let empty_metrics: Vec<String> = empty_metrics.iter().map(|_| String::new()).collect();
-    // Validate every run before starting any (cheap: no FMU is instantiated).
-    for r in &all {
-        let p = plan::build(scenario, fmus, &r.values, &probes)
-            .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
-        if r.index == 0 {
-            for w in &p.warnings {
-                eprintln!("cosim: warning: {w}");
-            }
-        }
+    let checked = validate(
+        scenario,
+        fmus,
+        &probes,
+        opts.shard,
+        metric_columns.len(),
+        limits,
+    )?;
+    for w in &checked.warnings {
+        eprintln!("cosim: warning: {w}");
     }
-    let selected: Vec<&RunSpec> = all
-        .iter()
-        .filter(|r| opts.shard.is_none_or(|s| s.contains(r.index)))
+    run::guard_scenario(scenario, out, &["summary.csv", "sweep.json"])?;
+    let total = checked.total;
+    let selected: Vec<RunSpec> = (0..total)
+        .filter(|&i| opts.shard.is_none_or(|s| s.contains(i)))
+        .map(|i| spec(&params, i))
         .collect();
     std::fs::create_dir_all(out.join("runs"))
         .with_context(|| format!("cannot create {}", out.display()))?;
@@ -210,7 +370,19 @@ pub fn sweep<H: Hook>(
         )
         .expect("valid template"),
     );
-    let mut jobs = opts.jobs.max(1);
+    let mut jobs = opts.jobs.clamp(1, MAX_JOBS).min(selected.len().max(1));
+    let memory = checked.run_memory_bytes.max(1);
+    if memory.saturating_mul(jobs as u64) > limits.max_memory_bytes {
+        let fit = usize::try_from(limits.max_memory_bytes / memory).unwrap_or(usize::MAX);
+        eprintln!(
+            "cosim: warning: {jobs} runs at once would keep {} in memory, more than \
+             --max-memory-bytes = {}: running with --jobs {}",
+            run::show_bytes(memory.saturating_mul(jobs as u64)),
+            run::show_bytes(limits.max_memory_bytes),
+            fit.max(1)
+        );
+        jobs = fit.max(1);
+    }
     if jobs > 1
         && fmus
             .iter()
@@ -279,7 +451,7 @@ pub fn sweep<H: Hook>(
     std::fs::write(out.join("summary.csv"), &text).context("cannot write summary.csv")?;
     let info = json!({
         "scenario": std::path::absolute(&scenario.origin).unwrap_or(scenario.origin.clone()).display().to_string(),
-        "runs": all.len(),
+        "runs": total,
         "parameters": params.iter().map(|(k, v)| json!({"name": k, "values": v.iter().map(show).collect::<Vec<_>>()})).collect::<Vec<_>>(),
         "shard": opts.shard.map(|s| format!("{}/{}", s.k, s.n)),
     });
@@ -349,15 +521,21 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<usize> {
     }
     let header = header.context("cosim merge: no directories given")?;
     if let Some(t) = total {
-        let missing: Vec<String> = (0..t as usize)
-            .filter(|i| !rows.contains_key(i))
-            .map(|i| i.to_string())
-            .collect();
-        if !missing.is_empty() {
+        // Counted, not listed: sweep.json may claim any number of runs.
+        let t = usize::try_from(t).unwrap_or(usize::MAX);
+        let present = rows.range(..t).count();
+        let missing = t - present;
+        if missing > 0 {
+            // The first 20, found within present + 20 indices.
+            let first: Vec<String> = (0..t)
+                .filter(|i| !rows.contains_key(i))
+                .take(20)
+                .map(|i| i.to_string())
+                .collect();
             bail!(
-                "the shards miss {} run(s): {}",
-                missing.len(),
-                missing.join(", ")
+                "the shards miss {missing} run(s): {}{}",
+                first.join(", "),
+                if missing > first.len() { ", ..." } else { "" }
             );
         }
     }

@@ -6,13 +6,13 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use clap::{Args, Subcommand};
 
 use crate::batch::{self, Shard, SweepOptions};
 use crate::fmu::{self, Fmu};
 use crate::hook::Hook;
-use crate::run::{self, Mode};
+use crate::run::{self, Limits, Mode};
 use crate::scenario::Scenario;
 use crate::{info, plan};
 
@@ -23,6 +23,77 @@ pub struct Global {
     /// instead of from that path relative to the scenario (e.g. FMUs built elsewhere).
     #[arg(long, global = true, value_name = "DIR")]
     pub fmu_dir: Option<PathBuf>,
+}
+
+/// The ceilings of `run`, `sweep` and `check` ([`Limits`]): sizes in bytes, with an optional
+/// binary suffix (`K`, `M`, `G`, `T`: 10G = 10 GiB).
+#[derive(Args, Clone, Debug)]
+pub struct LimitArgs {
+    /// Refuse a run or sweep that could write more than this (estimated before it starts:
+    /// rows x values x 25 bytes, plus run.json and metrics.json, for every run).
+    #[arg(long, value_name = "BYTES", value_parser = parse_size, default_value = "10G")]
+    pub max_output_bytes: u64,
+    /// Refuse a run that could keep more than this in memory (the values probed for the
+    /// metrics, 8 bytes per row each); a sweep runs fewer runs at once to stay below it.
+    #[arg(long, value_name = "BYTES", value_parser = parse_size, default_value = "4G")]
+    pub max_memory_bytes: u64,
+    /// Refuse a sweep of more runs than this (the product of its list lengths).
+    #[arg(long, value_name = "N", default_value_t = run::DEFAULT_MAX_RUNS)]
+    pub max_runs: u64,
+}
+
+impl LimitArgs {
+    pub fn limits(&self) -> Limits {
+        Limits {
+            max_output_bytes: self.max_output_bytes,
+            max_memory_bytes: self.max_memory_bytes,
+            max_runs: self.max_runs,
+        }
+    }
+}
+
+/// `123`, `64K`, `10G` (binary multiples; `B`, `iB` accepted: `10GiB`), checked.
+pub fn parse_size(s: &str) -> Result<u64, String> {
+    let t = s.trim();
+    let t = t
+        .strip_suffix("iB")
+        .or_else(|| t.strip_suffix('B'))
+        .unwrap_or(t);
+    let (digits, shift) = match t.char_indices().last() {
+        Some((i, c)) if c.is_ascii_alphabetic() => {
+            let shift = match c.to_ascii_uppercase() {
+                'K' => 10,
+                'M' => 20,
+                'G' => 30,
+                'T' => 40,
+                'P' => 50,
+                _ => return Err(format!("`{s}`: unknown size suffix `{c}` (K, M, G, T, P)")),
+            };
+            (&t[..i], shift)
+        }
+        _ => (t, 0),
+    };
+    let n: u64 = digits
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}`: expected a number of bytes, e.g. 500M or 10G"))?;
+    n.checked_mul(1u64 << shift)
+        .ok_or_else(|| format!("`{s}` does not fit in 64 bits"))
+}
+
+/// `--jobs`: 1 to [`batch::MAX_JOBS`].
+fn parse_jobs(s: &str) -> Result<usize, String> {
+    let n: usize = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}`: expected a number of worker threads"))?;
+    if n == 0 || n > batch::MAX_JOBS {
+        return Err(format!(
+            "{n} worker threads: --jobs takes 1 to {}",
+            batch::MAX_JOBS
+        ));
+    }
+    Ok(n)
 }
 
 /// The master's subcommands.
@@ -39,6 +110,8 @@ pub enum Command {
         /// Link the models natively instead of going through the FMI C ABI.
         #[arg(long)]
         native: bool,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Run the scenario's [sweep] (the Cartesian product of its parameter lists) in parallel.
     Sweep {
@@ -47,8 +120,8 @@ pub enum Command {
         /// Output directory: runs/<index>-<name>/, summary.csv, sweep.json.
         #[arg(long, short)]
         out: PathBuf,
-        /// Worker threads (default: the number of cores).
-        #[arg(long, short)]
+        /// Worker threads, 1 to 256 (default: the number of cores); never more than the runs.
+        #[arg(long, short, value_parser = parse_jobs)]
         jobs: Option<usize>,
         /// Run only the runs i with i % N == K - 1 (K from 1 to N), e.g. for a Slurm job array.
         #[arg(long, value_name = "K/N")]
@@ -59,6 +132,8 @@ pub enum Command {
         /// Instantiate afresh for every run instead of re-using instances with fmi2Reset.
         #[arg(long)]
         no_reuse: bool,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Join the summary.csv of shard directories into one, equal to an unsharded sweep's.
     Merge {
@@ -75,10 +150,13 @@ pub enum Command {
         /// The .fmu file.
         fmu: PathBuf,
     },
-    /// Validate a scenario (and every run of its sweep) without running it.
+    /// Validate a scenario (and every run of its sweep) without running it, within the limits
+    /// of `run` and `sweep`; prints the estimated output size.
     Check {
         /// The scenario file (TOML).
         scenario: PathBuf,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Time a scenario: FMI mode and (when its models are linked) native mode, alternating;
     /// prints medians, the cost split (each instance's steps vs. the master) and the
@@ -125,10 +203,15 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
             scenario,
             out,
             native,
+            limits,
         } => {
             let (s, fmus) = load(&scenario, global)?;
             let p = plan::build(&s, &fmus, &[], &hook.probes(&s, &fmus))?;
             warn(&p);
+            limits.limits().check_run(&run::estimate(&p)?)?;
+            let mut own = vec![p.output.as_str()];
+            own.extend(plan::RUN_FILES);
+            run::guard_scenario(&s, &out, &own)?;
             let report = run::execute(&p, mode(native), &out, false, hook)?;
             if let Some(e) = report.error {
                 return Err(e.context(format!(
@@ -153,6 +236,7 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
             shard,
             native,
             no_reuse,
+            limits,
         } => {
             let (s, fmus) = load(&scenario, global)?;
             let opts = SweepOptions {
@@ -162,7 +246,7 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
                 reuse: !no_reuse,
                 progress: true,
             };
-            let rep = batch::sweep(&s, &fmus, &out, &opts, hook)?;
+            let rep = batch::sweep_limited(&s, &fmus, &out, &opts, &limits.limits(), hook)?;
             if !rep.failed.is_empty() {
                 for (i, e) in &rep.failed {
                     eprintln!("cosim: run {i} failed: {e}");
@@ -201,25 +285,26 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
         } => {
             let (s, fmus) = load(&scenario, global)?;
             let p = plan::build(&s, &fmus, &[], &hook.probes(&s, &fmus))?;
+            Limits::default().check_run(&run::estimate(&p)?)?;
             let r = run::bench(&p, &out, repeat, hook)?;
             println!("{}", serde_json::to_string_pretty(&r).expect("json"));
             Ok(())
         }
-        Command::Check { scenario } => {
+        Command::Check { scenario, limits } => {
+            let limits = limits.limits();
             let (s, fmus) = load(&scenario, global)?;
             let probes = hook.probes(&s, &fmus);
             let p = plan::build(&s, &fmus, &[], &probes)?;
             warn(&p);
-            let mut runs = 1;
-            if s.sweep.is_some() {
-                let params = batch::parameters(&s)?;
-                let all = batch::runs(&params);
-                for r in &all {
-                    plan::build(&s, &fmus, &r.values, &probes)
-                        .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
-                }
-                runs = all.len();
-            }
+            let e = run::estimate(&p)?;
+            let (runs, output_bytes) = if s.sweep.is_some() {
+                let (columns, _) = crate::hook::summary_fields(&H::Summary::default())?;
+                let c = batch::validate(&s, &fmus, &probes, None, columns.len(), &limits)?;
+                (c.total, c.output_bytes)
+            } else {
+                limits.check_run(&e)?;
+                (1, e.output_bytes())
+            };
             println!(
                 "{}: ok ({} instances, {} connections, {} source-driven variables, {} recorded variables, {} steps, {} run(s))",
                 scenario.display(),
@@ -229,6 +314,14 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
                 p.columns.len(),
                 p.steps,
                 runs
+            );
+            println!(
+                "estimated output: at most {} ({} run(s) of {} rows x {} values; --max-output-bytes = {})",
+                run::show_bytes(output_bytes),
+                runs,
+                e.rows,
+                e.width,
+                run::show_bytes(limits.max_output_bytes)
             );
             Ok(())
         }

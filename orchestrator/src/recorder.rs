@@ -14,7 +14,24 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 
 /// At most this many values (32 MiB) wait in memory before they are formatted.
-const MAX_PENDING_VALUES: usize = 1 << 22;
+pub const MAX_PENDING_VALUES: u64 = 1 << 22;
+
+/// The most bytes one value takes in results.csv with its separator (`,` or the newline): a
+/// whole number below 1e15 is at most 16 characters, ryu's shortest f64 at most 24
+/// (`-2.2250738585072014e-308`).
+pub const MAX_CELL_BYTES: u64 = 25;
+
+/// The most bytes results.csv can take for `rows` rows of `columns` (time excluded):
+/// the header and `rows x (columns + 1) x` [`MAX_CELL_BYTES`]; `None` when that overflows u64.
+pub fn max_bytes(columns: &[String], rows: u64) -> Option<u64> {
+    let header = columns
+        .iter()
+        .try_fold(7u64, |n, c| n.checked_add(c.len() as u64 + 3))?;
+    let width = columns.len() as u64 + 1;
+    rows.checked_mul(width)?
+        .checked_mul(MAX_CELL_BYTES)?
+        .checked_add(header)
+}
 
 pub struct Recorder {
     out: BufWriter<std::fs::File>,
@@ -31,7 +48,7 @@ pub struct Recorder {
 impl Recorder {
     /// Creates `path` with the header, and a buffer for `rows` rows (up to 32 MiB).
     pub fn create(path: &Path, columns: &[String], rows: usize) -> Result<Recorder> {
-        Self::with_limit(path, columns, rows, MAX_PENDING_VALUES)
+        Self::with_limit(path, columns, rows, MAX_PENDING_VALUES as usize)
     }
 
     /// [`Recorder::create`] with at most `limit` values (at least one row) kept in memory.

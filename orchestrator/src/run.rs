@@ -14,7 +14,8 @@ use serde_json::{Map, Value as Json, json};
 use crate::hook::{Hook, Probes};
 use crate::master;
 use crate::plan::Plan;
-use crate::recorder::Recorder;
+use crate::recorder::{self, Recorder};
+use crate::scenario::Scenario;
 use crate::slave::{FmiSlave, Slave};
 
 /// How the slaves are driven.
@@ -24,6 +25,167 @@ pub enum Mode {
     Fmi,
     /// The Rust models linked into `cosim`, through their variable tables.
     Native,
+}
+
+/// The ceilings a run or a sweep is checked against before it starts (`cosim run`, `sweep`
+/// and `check`: `--max-output-bytes`, `--max-memory-bytes`, `--max-runs`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// The most bytes the run (or the sweep, all its runs) may write, by [`Estimate`].
+    pub max_output_bytes: u64,
+    /// The most bytes a run may keep in memory (the probes' values of every step and the
+    /// results buffer; times the worker threads for a sweep).
+    pub max_memory_bytes: u64,
+    /// The most runs a sweep may have (the product of its list lengths).
+    pub max_runs: u64,
+}
+
+/// 10 GiB.
+pub const DEFAULT_MAX_OUTPUT_BYTES: u64 = 10 << 30;
+/// 4 GiB.
+pub const DEFAULT_MAX_MEMORY_BYTES: u64 = 4 << 30;
+pub const DEFAULT_MAX_RUNS: u64 = 1_000_000;
+
+impl Default for Limits {
+    fn default() -> Limits {
+        Limits {
+            max_output_bytes: DEFAULT_MAX_OUTPUT_BYTES,
+            max_memory_bytes: DEFAULT_MAX_MEMORY_BYTES,
+            max_runs: DEFAULT_MAX_RUNS,
+        }
+    }
+}
+
+/// A size for messages: `12.5 GiB (13421772800 bytes)`.
+pub fn show_bytes(bytes: u64) -> String {
+    let units = ["bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"];
+    let mut x = bytes as f64;
+    let mut u = 0;
+    while x >= 1024.0 && u + 1 < units.len() {
+        x /= 1024.0;
+        u += 1;
+    }
+    if u == 0 {
+        format!("{bytes} bytes")
+    } else {
+        format!("{x:.1} {} ({bytes} bytes)", units[u])
+    }
+}
+
+/// An upper bound of what one run writes and keeps in memory, computed before it starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Estimate {
+    /// Rows of results.csv (steps + 1) and values per row (time included).
+    pub rows: u64,
+    pub width: u64,
+    /// results.csv: the header and rows x width x [`recorder::MAX_CELL_BYTES`].
+    pub results_bytes: u64,
+    /// run.json (its exact size) and metrics.json ([`METRICS_JSON_ALLOWANCE`]).
+    pub files_bytes: u64,
+    /// Probed values per row, kept in memory for the hook's metrics.
+    pub probes: u64,
+    /// The probes' values of every row (8 bytes each) and the results buffer.
+    pub memory_bytes: u64,
+}
+
+/// What metrics.json is counted for in an [`Estimate`] (the hook's metrics are not known
+/// before the run).
+pub const METRICS_JSON_ALLOWANCE: u64 = 64 << 10;
+
+impl Estimate {
+    /// Every byte the run writes.
+    pub fn output_bytes(&self) -> u64 {
+        self.results_bytes.saturating_add(self.files_bytes)
+    }
+}
+
+fn overflow(what: &str) -> anyhow::Error {
+    anyhow::anyhow!("{what} does not fit in 64 bits; the run is far too large")
+}
+
+/// The [`Estimate`] of `plan` (checked arithmetic: an error, never a wrap, when it overflows).
+pub fn estimate(plan: &Plan) -> Result<Estimate> {
+    let rows = plan
+        .steps
+        .checked_add(1)
+        .ok_or_else(|| overflow("steps + 1"))?;
+    let names: Vec<String> = plan.columns.iter().map(|c| c.name.clone()).collect();
+    let width = names.len() as u64 + 1;
+    let results_bytes =
+        recorder::max_bytes(&names, rows).ok_or_else(|| overflow("the size of the results"))?;
+    let run_json = serde_json::to_string_pretty(&run_json(plan)).expect("plans serialize");
+    let files_bytes = run_json.len() as u64 + 1 + METRICS_JSON_ALLOWANCE;
+    let buffer = rows
+        .checked_mul(width)
+        .map_or(recorder::MAX_PENDING_VALUES, |n| {
+            n.min(recorder::MAX_PENDING_VALUES)
+        })
+        * 8;
+    let memory_bytes = (plan.probes.len() as u64)
+        .checked_mul(rows)
+        .and_then(|n| n.checked_mul(8))
+        .and_then(|n| n.checked_add(buffer))
+        .ok_or_else(|| overflow("the memory of the probes"))?;
+    Ok(Estimate {
+        rows,
+        width,
+        results_bytes,
+        files_bytes,
+        probes: plan.probes.len() as u64,
+        memory_bytes,
+    })
+}
+
+impl Limits {
+    /// Refuses a run whose [`Estimate`] exceeds the output or memory ceiling, with the
+    /// numbers and the flag that raises it.
+    pub fn check_run(&self, e: &Estimate) -> Result<()> {
+        if e.output_bytes() > self.max_output_bytes {
+            anyhow::bail!(
+                "the run would write up to {} ({} rows x {} values x at most {} bytes, plus \
+                 run.json and metrics.json), more than --max-output-bytes = {}; shorten it \
+                 (`stop`, `step`, `record`) or raise --max-output-bytes",
+                show_bytes(e.output_bytes()),
+                e.rows,
+                e.width,
+                recorder::MAX_CELL_BYTES,
+                show_bytes(self.max_output_bytes)
+            );
+        }
+        if e.memory_bytes > self.max_memory_bytes {
+            anyhow::bail!(
+                "the run would keep up to {} in memory (the probes of the layer above: {} values \
+                 of 8 bytes per row, {} rows), more than --max-memory-bytes = {}; shorten it \
+                 or raise --max-memory-bytes",
+                show_bytes(e.memory_bytes),
+                e.probes,
+                e.rows,
+                show_bytes(self.max_memory_bytes)
+            );
+        }
+        Ok(())
+    }
+}
+
+/// Refuses to write any of `names` into `out` when that file is the scenario's own file (the
+/// file the user named or the base it extends), e.g. `--out .` next to the scenario.
+pub fn guard_scenario(scenario: &Scenario, out: &Path, names: &[&str]) -> Result<()> {
+    let own: Vec<std::path::PathBuf> = [&scenario.origin, &scenario.path]
+        .into_iter()
+        .filter_map(|p| std::fs::canonicalize(p).ok())
+        .collect();
+    for name in names {
+        let target = out.join(name);
+        if let Ok(t) = std::fs::canonicalize(&target)
+            && own.contains(&t)
+        {
+            anyhow::bail!(
+                "{} is the scenario file itself; the run would overwrite it (choose another --out)",
+                target.display()
+            );
+        }
+    }
+    Ok(())
 }
 
 /// run.json: the fully resolved run.
