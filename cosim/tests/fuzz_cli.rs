@@ -170,9 +170,9 @@ const KEYS: &[&str] = &[
 /// A start-value key: any of [`KEYS`] (wild), mostly FirstOrder's parameters (mild).
 fn key(rng: &mut Rng) -> &'static str {
     if rng.mutate(100) {
-        rng.pick(KEYS)
+        KEYS[rng.below(KEYS.len())]
     } else {
-        rng.pick(&KEYS[..8])
+        KEYS[rng.below(8)]
     }
 }
 
@@ -323,7 +323,16 @@ fn case(rng: &mut Rng, root: &Path, tiny: bool) -> Case {
     }
     let mut flags = Vec::new();
     if !tiny {
-        for _ in 0..rng.below(3) {
+        if !rng.1 {
+            // Mild: at most one valid flag.
+            match rng.below(4) {
+                0 => flags.extend(["--max-runs".into(), "1000000".into()]),
+                1 => flags.extend(["--max-output-bytes".into(), "1T".into()]),
+                2 => flags.extend(["--max-memory-bytes".into(), "4G".into()]),
+                _ => {}
+            }
+        }
+        for _ in 0..if rng.1 { rng.below(3) } else { 0 } {
             match rng.below(5) {
                 0 => flags.extend([
                     "--max-runs".into(),

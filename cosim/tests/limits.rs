@@ -124,7 +124,7 @@ fn a_sweep_too_large_to_write_is_refused_with_its_estimate() {
     let err = refused(
         &cosim(&["check", s(&scenario), "--max-output-bytes", "1G"]),
         &[
-            "the sweep of 1024 runs would write up to",
+            "the sweep of 1024 runs would write about",
             "--max-output-bytes = 1.0 GiB",
         ],
     );
@@ -155,6 +155,27 @@ fn a_sweep_too_large_to_write_is_refused_with_its_estimate() {
         &cosim(&["check", s(&scenario), "--max-runs", "1000"]),
         &["1024 runs", "--max-runs = 1000"],
     );
+}
+
+/// The 10^6-run sweep (1000 x 1000, at the default --max-runs), which started
+/// writing without a word (854 MB in 10 s): refused by the output ceiling (about 70 GiB)
+/// before anything is written, in `check` and `sweep`, without building every run.
+#[test]
+fn a_million_run_sweep_is_refused_by_its_output() {
+    let dir = tempdir();
+    let scenario = write_scenario(
+        dir.path(),
+        "m.toml",
+        &(lag("") + "\n" + &big_sweep(2, 1000)),
+    );
+    let needles = [
+        "the sweep of 1000000 runs would write about",
+        "--max-output-bytes",
+    ];
+    refused(&cosim(&["check", s(&scenario)]), &needles);
+    let out = dir.path().join("out");
+    refused(&cosim(&["sweep", s(&scenario), "--out", s(&out)]), &needles);
+    assert!(!out.exists());
 }
 
 /// `stop = inf` and `step = 1e-300` (10^300 steps) used to pass `check` as 2^64 - 1 steps

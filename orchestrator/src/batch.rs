@@ -250,7 +250,7 @@ pub fn validate(
                 let runs = shard.map_or(total, |s| (total + s.n - s.k) / s.n);
                 let (so_far, each) = (run::show_bytes(output_bytes), e.output_bytes());
                 bail!(
-                    "{}: the sweep of {runs} runs would write up to {} or more ({so_far} after \
+                    "{}: the sweep of {runs} runs would write about {} (already {so_far} after \
                      {selected} of them; one run writes up to {}: its results, run.json and \
                      metrics.json), more than --max-output-bytes = {}; shorten the runs, shrink \
                      the sweep, split it with --shard or raise --max-output-bytes",

@@ -449,8 +449,8 @@ fn time_grid(scenario: &Scenario, p: &mut Problems) -> Grid {
         let n = ((stop - start) / step).round();
         if !(n.is_finite() && n <= MAX_STEPS as f64) {
             p.push(format!(
-                "{file}: `stop` - `start` = {} is {n:e} steps of {step}, more than the {MAX_STEPS} \
-                 (2^53) a run can have",
+                "{file}: `stop` - `start` = {:e} is {n:e} steps of {step:e}, more than the \
+                 {MAX_STEPS} (2^53) a run can have",
                 stop - start
             ));
         } else if (start + n * step - stop).abs() > 1e-9 * step.max(stop.abs()) {

@@ -193,7 +193,8 @@ fn the_step_count_is_a_checked_conversion() {
 }
 
 /// The estimate is an upper bound of what a run writes (results.csv, run.json and
-/// metrics.json), and not a gross one for results.csv (within 4x of its size here).
+/// metrics.json); for results.csv it assumes 25 bytes per value, so short values (here `0.01`,
+/// `1.5`: about 5 bytes) make it about 5x the real size, not more.
 #[test]
 fn the_estimate_bounds_the_files_a_run_writes() {
     let dir = tempdir();
@@ -207,7 +208,7 @@ fn the_estimate_bounds_the_files_a_run_writes() {
     let written = size("results.csv") + size("run.json") + size("metrics.json");
     assert!(written <= e.output_bytes(), "{written} > {e:?}");
     assert!(size("results.csv") <= e.results_bytes);
-    assert!(e.results_bytes < 4 * size("results.csv"), "{e:?}");
+    assert!(e.results_bytes < 6 * size("results.csv"), "{e:?}");
 }
 
 /// Output names: a plain file name, or an error naming `output` with its `file:line`.
