@@ -34,7 +34,7 @@ enum Command {
         #[arg(long, short)]
         out: PathBuf,
         /// Worker threads (default: the number of cores).
-        #[arg(long, short)]
+        #[arg(long, short, value_parser = cli::parse_jobs)]
         jobs: Option<usize>,
         /// Apply each experiment's `quick` changes (short horizons, coarse grids).
         #[arg(long)]

@@ -82,7 +82,7 @@ pub fn parse_size(s: &str) -> Result<u64, String> {
 }
 
 /// `--jobs`: 1 to [`batch::MAX_JOBS`].
-fn parse_jobs(s: &str) -> Result<usize, String> {
+pub fn parse_jobs(s: &str) -> Result<usize, String> {
     let n: usize = s
         .trim()
         .parse()
