@@ -7,6 +7,11 @@
 //!
 //! Hidden test hooks: `label = "panic!"` makes the next step panic (to test that a panic
 //! becomes fmi2Fatal); `|u| > u_max` makes a step return fmi2Discard.
+//!
+//! The model itself does not check its results for overflow (with u_max raised, u = 1e308
+//! makes k u = inf): the layer's shared check after every step and after initialization
+//! does, and fails the step with fmi2Error naming the non-finite outputs, so a model copied
+//! from this example cannot hand NaN or inf to the master with fmi2OK.
 
 use fmi2_slave::{Experiment, Model, ModelError, StepError, Table, units};
 use serde::{Deserialize, Serialize};
@@ -141,8 +146,8 @@ impl Model for FirstOrder {
         if self.u.abs() > self.u_max {
             return Err(StepError::Discard(format!(
                 "|u| = {} exceeds u_max = {}",
-                self.u.abs(),
-                self.u_max
+                fmi2_slave::Num(self.u.abs()),
+                fmi2_slave::Num(self.u_max)
             )));
         }
         if self.active {

@@ -90,11 +90,18 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
 }
 
 unsafe fn string<'a>(p: fmi2String) -> Option<&'a str> {
+    unsafe { c_string(p) }.ok()
+}
+
+/// A C string argument, or why it is not one: `"is NULL"` or `"is not UTF-8"`.
+unsafe fn c_string<'a>(p: fmi2String) -> Result<&'a str, &'static str> {
     if p.is_null() {
-        None
+        Err("is NULL")
     } else {
         // SAFETY: FMI strings are NUL-terminated.
-        unsafe { CStr::from_ptr(p) }.to_str().ok()
+        unsafe { CStr::from_ptr(p) }
+            .to_str()
+            .map_err(|_| "is not UTF-8")
     }
 }
 
@@ -133,7 +140,16 @@ pub fn resource_path(uri: &str) -> Option<PathBuf> {
         out.push(bytes[i]);
         i += 1;
     }
-    Some(PathBuf::from(String::from_utf8(out).ok()?))
+    // A path is bytes on Unix: a percent-encoded non-UTF-8 name is still a path.
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStringExt;
+        Some(PathBuf::from(std::ffi::OsString::from_vec(out)))
+    }
+    #[cfg(not(unix))]
+    {
+        Some(PathBuf::from(String::from_utf8(out).ok()?))
+    }
 }
 
 /// The GUID of `M`, or why its table is invalid. `export_fmu!` computes it once per process
@@ -161,7 +177,16 @@ pub unsafe fn instantiate<M: Model>(
         }
         // SAFETY: checked for NULL; the struct is copied, the environment may free it.
         let callbacks = unsafe { *functions };
-        let name = unsafe { string(instance_name) }.unwrap_or("");
+        let name = unsafe { c_string(instance_name) };
+        if let Err(why) = name {
+            let logger = Logger::new(callbacks, "?", logging_on != 0);
+            logger.log(
+                Status::Error,
+                &format!("fmi2Instantiate: instanceName {why}"),
+            );
+            return std::ptr::null_mut();
+        }
+        let name = name.unwrap_or("");
         let logger = Logger::new(
             callbacks,
             if name.is_empty() { "?" } else { name },
@@ -176,12 +201,12 @@ pub unsafe fn instantiate<M: Model>(
             );
             return std::ptr::null_mut();
         }
-        let resources = match unsafe { string(resource_location) } {
-            None => {
-                logger.log(Status::Warning, "fmi2Instantiate: fmuResourceLocation is NULL; the model gets no resources folder");
+        let resources = match unsafe { c_string(resource_location) } {
+            Err(why) => {
+                logger.log(Status::Warning, &format!("fmi2Instantiate: fmuResourceLocation {why}; the model gets no resources folder"));
                 None
             }
-            Some(uri) => match resource_path(uri) {
+            Ok(uri) => match resource_path(uri) {
                 Some(p) => Some(p),
                 None => {
                     logger.log(Status::Warning, &format!("fmi2Instantiate: fmuResourceLocation `{uri}` is not a file URI; ignored"));
@@ -189,7 +214,14 @@ pub unsafe fn instantiate<M: Model>(
                 }
             },
         };
-        let guid = unsafe { string(guid) };
+        let guid = match unsafe { c_string(guid) } {
+            Ok(g) => Some(g),
+            Err("is NULL") => None,
+            Err(why) => {
+                logger.log(Status::Error, &format!("fmi2Instantiate: fmuGUID {why}"));
+                return std::ptr::null_mut();
+            }
+        };
         match Instance::<M>::instantiate_with(own_guid, name, guid, resources, logger) {
             Ok(inst) => Box::into_raw(Box::new(inst)) as fmi2Component,
             Err(_) => std::ptr::null_mut(), // logged
@@ -510,7 +542,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                     return Err("fmi2DeSerializeFMUstate: argument FMUstate is NULL".into());
                 }
                 let bytes = slice(bytes as *const u8, size, "serializedState[]")?;
-                let fresh = Snapshot::<M>::from_bytes(bytes, &inst.guid)
+                let fresh = Snapshot::<M>::from_bytes(bytes, &inst.guid, &inst.table)
                     .map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
                 if (*state).is_null() {
                     *state = Box::into_raw(Box::new(fresh)) as fmi2FMUstate;

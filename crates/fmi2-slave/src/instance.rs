@@ -64,10 +64,10 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use crate::ffi::Status;
-use crate::logging::Logger;
+use crate::logging::{Logger, Num};
 use crate::model::{Experiment, Model, StepError};
 use crate::state::{Function, State};
-use crate::variables::{Causality, Table, Type, Value, Variable};
+use crate::variables::{Causality, Lens, Table, Type, Value, Variable};
 
 /// Marks a live instance (checked on every call, cleared on free).
 pub(crate) const INSTANCE_MAGIC: u64 = 0x4649_4d32_534c_4156;
@@ -75,8 +75,17 @@ pub(crate) const INSTANCE_MAGIC: u64 = 0x4649_4d32_534c_4156;
 /// Largest value reference (keeps the dense index small).
 pub const MAX_VALUE_REFERENCE: u32 = 1 << 20;
 
-/// Relative tolerance of the `currentCommunicationPoint` check in `fmi2DoStep`.
+/// Tolerance of the `currentCommunicationPoint` check in `fmi2DoStep`, relative to
+/// max(1 s, |FMU time|) and independent of the step size: a master's `t_k = start + k h`
+/// and an accumulated `t += h` differ by a few ulps of t, a skipped or repeated
+/// communication point by at least one step.
 pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The absolute tolerance of a time comparison at `t`: [`TIME_TOLERANCE`] * max(1, |t|).
+#[inline]
+pub fn time_tolerance(t: f64) -> f64 {
+    TIME_TOLERANCE * t.abs().max(1.0)
+}
 
 /// Why an FMI call failed: `fmi2Error` (the instance is now in state `Error`) or
 /// `fmi2Fatal` (a panic in the model; the instance is now `Fatal`). The message names the
@@ -116,6 +125,10 @@ pub struct Instance<M: Model> {
     /// per-value type check of get/set reads this compact array, not the variable.
     by_vr: Vec<(u32, Type)>,
     pub(crate) model: M,
+    /// The Real variables the model computes (outputs, locals, calculated parameters), as
+    /// (lens, element index, index into `table.vars`): the shared non-finite check after
+    /// `exit_initialization` and every `do_step` runs over this list.
+    computed: Vec<(Lens<M, f64>, usize, u32)>,
     pub(crate) resources: Option<PathBuf>,
     pub(crate) time: f64,
     pub(crate) start_time: f64,
@@ -199,6 +212,19 @@ impl<M: Model> Instance<M> {
             }
             by_vr[vr] = (i as u32, v.ty());
         }
+        let computed = table
+            .vars
+            .iter()
+            .enumerate()
+            .filter_map(|(i, v)| match &v.value {
+                Value::Real { lens, .. }
+                    if !matches!(v.causality, Causality::Input | Causality::Parameter) =>
+                {
+                    Some((lens.clone(), v.index, i as u32))
+                }
+                _ => None,
+            })
+            .collect();
         let mut model = M::new();
         let instantiated = catch_unwind(AssertUnwindSafe(|| {
             model.instantiated(resources.as_deref())
@@ -227,6 +253,7 @@ impl<M: Model> Instance<M> {
             table,
             by_vr,
             model,
+            computed,
             resources,
             time: 0.0,
             start_time: 0.0,
@@ -407,7 +434,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// In initialization mode, the outputs follow the values set so far (section 4.2.4:
-    /// initial unknowns can be inquired in initialization mode).
+    /// initial unknowns can be inquired in initialization mode); they must be finite.
     fn refresh_initial(&mut self, function: &str) -> Result<(), String> {
         if self.state == State::InitializationMode && self.initial_dirty {
             let experiment = Experiment {
@@ -418,6 +445,7 @@ impl<M: Model> Instance<M> {
             self.model
                 .initial_outputs(&experiment)
                 .map_err(|e| format!("{function}: {e}"))?;
+            self.check_computed(function)?;
             self.initial_dirty = false;
         }
         Ok(())
@@ -514,7 +542,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2ExitInitializationMode`: the model validates its parameters and computes its
-    /// outputs at the start time.
+    /// outputs at the start time, which must be finite (else fmi2Error naming them).
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.call(Function::ExitInitializationMode, |i| {
             let experiment = Experiment {
@@ -525,6 +553,7 @@ impl<M: Model> Instance<M> {
             i.model
                 .exit_initialization(&experiment)
                 .map_err(|e| format!("fmi2ExitInitializationMode: {e}"))?;
+            i.check_computed("fmi2ExitInitializationMode")?;
             i.time = i.start_time;
             i.parameters_dirty = false;
             i.state = State::StepComplete;
@@ -561,10 +590,13 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// `fmi2DoStep(t, h)` (section 4.2.2): `t` must be the instance's time (relative
-    /// tolerance [`TIME_TOLERANCE`]), `h > 0`, the step must end by the stop time; tunable
+    /// `fmi2DoStep(t, h)` (section 4.2.2): `t` must be the instance's time within
+    /// [`time_tolerance`] of it (not of h: a backward or skipped communication point is an
+    /// error for any step size), `h > 0`, the step must end by the stop time; tunable
     /// parameters set since the last step reach the model (`Model::parameters_changed`)
-    /// first. `Ok(Status::Discard)`: the model discarded the step (state `StepFailed`).
+    /// first. After the model's step every Real variable it computes must be finite, else
+    /// fmi2Error naming them. `Ok(Status::Discard)`: the model discarded the step (state
+    /// `StepFailed`).
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         self.call(Function::DoStep, |i| i.do_step_body(t, h))
@@ -610,12 +642,18 @@ impl<M: Model> Instance<M> {
     fn get_real_body(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, String> {
         Self::same_length("fmi2GetReal", vrs.len(), out.len())?;
         self.refresh_initial("fmi2GetReal")?;
+        let mut acc = 0.0;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let i = self.var("fmi2GetReal", *vr, &[Type::Real])?;
             let v = &self.table.vars[i];
             if let Value::Real { lens, .. } = &v.value {
                 *o = *lens(&mut self.model, v.index);
+                // x * 0 is (+-)0 for finite x and NaN otherwise: one test after the loop.
+                acc += *o * 0.0;
             }
+        }
+        if acc != 0.0 {
+            return Err(self.non_finite_read(vrs, out));
         }
         Ok(Status::Ok)
     }
@@ -676,20 +714,25 @@ impl<M: Model> Instance<M> {
             if let Value::Real { lens, min, max, .. } = &v.value {
                 if !x.is_finite() {
                     return Err(format!(
-                        "fmi2SetReal: `{}` = {x} rejected: not a finite number",
-                        v.name
+                        "fmi2SetReal: `{}` = {} rejected: not a finite number",
+                        v.name,
+                        Num(x)
                     ));
                 }
                 if let Some(min) = min.filter(|m| x < *m) {
                     return Err(format!(
-                        "fmi2SetReal: `{}` = {x} rejected: below its minimum {min}",
-                        v.name
+                        "fmi2SetReal: `{}` = {} rejected: below its minimum {}",
+                        v.name,
+                        Num(x),
+                        Num(min)
                     ));
                 }
                 if let Some(max) = max.filter(|m| x > *m) {
                     return Err(format!(
-                        "fmi2SetReal: `{}` = {x} rejected: above its maximum {max}",
-                        v.name
+                        "fmi2SetReal: `{}` = {} rejected: above its maximum {}",
+                        v.name,
+                        Num(x),
+                        Num(max)
                     ));
                 }
                 *lens(&mut self.model, v.index) = x;
@@ -800,14 +843,29 @@ impl<M: Model> Instance<M> {
     ) -> Result<Status, String> {
         if !start_time.is_finite() {
             return Err(format!(
-                "fmi2SetupExperiment: startTime = {start_time} is not finite"
+                "fmi2SetupExperiment: startTime = {} is not finite",
+                Num(start_time)
             ));
         }
         if let Some(stop) =
             stop_time.filter(|s| s.partial_cmp(&start_time).is_none_or(|o| o.is_lt()))
         {
             return Err(format!(
-                "fmi2SetupExperiment: stopTime = {stop} is before startTime = {start_time}"
+                "fmi2SetupExperiment: stopTime = {} is before startTime = {}",
+                Num(stop),
+                Num(start_time)
+            ));
+        }
+        if let Some(stop) = stop_time.filter(|s| !s.is_finite()) {
+            return Err(format!(
+                "fmi2SetupExperiment: stopTime = {} is not finite (leave it undefined instead)",
+                Num(stop)
+            ));
+        }
+        if let Some(tol) = tolerance.filter(|t| !t.is_finite()) {
+            return Err(format!(
+                "fmi2SetupExperiment: tolerance = {} is not finite",
+                Num(tol)
             ));
         }
         self.tolerance = tolerance;
@@ -821,23 +879,36 @@ impl<M: Model> Instance<M> {
     fn do_step_body(&mut self, t: f64, h: f64) -> Result<Status, String> {
         if !(h > 0.0 && h.is_finite()) {
             return Err(format!(
-                "fmi2DoStep: communicationStepSize = {h} must be > 0"
+                "fmi2DoStep: communicationStepSize = {} must be finite and > 0",
+                Num(h)
             ));
         }
-        let tol = TIME_TOLERANCE * self.time.abs().max(h);
-        if (t - self.time).abs() > tol || t.is_nan() {
+        let tol = time_tolerance(self.time);
+        let offset = (t - self.time).abs();
+        if offset.is_nan() || offset > tol {
             return Err(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} differs from the FMU's time {} (tolerance {tol:e}); \
+                "fmi2DoStep: currentCommunicationPoint = {} differs from the FMU's time {} (tolerance {tol:e}); \
                  going back in time needs fmi2SetFMUstate",
-                self.time
+                Num(t),
+                Num(self.time)
+            ));
+        }
+        let end = t + h;
+        if !end.is_finite() {
+            return Err(format!(
+                "fmi2DoStep: the step from {} by {} ends at {}",
+                Num(t),
+                Num(h),
+                Num(end)
             ));
         }
         if let Some(stop) = self.stop_time
-            && t + h > stop + TIME_TOLERANCE * stop.abs().max(h)
+            && end > stop + time_tolerance(stop)
         {
             return Err(format!(
-                "fmi2DoStep: the step to {} goes beyond stopTime = {stop}",
-                t + h
+                "fmi2DoStep: the step to {} goes beyond stopTime = {}",
+                Num(end),
+                Num(stop)
             ));
         }
         if self.parameters_dirty {
@@ -848,7 +919,10 @@ impl<M: Model> Instance<M> {
         }
         match self.model.do_step(t, h) {
             Ok(()) => {
-                self.time = t + h;
+                if let Err(e) = self.check_computed("") {
+                    return Err(format!("fmi2DoStep({}, {}): {e}", Num(t), Num(h)));
+                }
+                self.time = end;
                 self.last_step = Status::Ok;
                 Ok(Status::Ok)
             }
@@ -860,7 +934,7 @@ impl<M: Model> Instance<M> {
                 self.discard(t, h, &msg, true);
                 Ok(Status::Discard)
             }
-            Err(StepError::Error(msg)) => Err(format!("fmi2DoStep({t}, {h}): {msg}")),
+            Err(StepError::Error(msg)) => Err(format!("fmi2DoStep({}, {}): {msg}", Num(t), Num(h))),
         }
     }
 
@@ -869,7 +943,85 @@ impl<M: Model> Instance<M> {
         self.last_step = Status::Discard;
         self.terminate_requested = terminate;
         self.state = State::StepFailed;
-        self.logger
-            .log(Status::Discard, &format!("fmi2DoStep({t}, {h}): {msg}"));
+        self.logger.log(
+            Status::Discard,
+            &format!("fmi2DoStep({}, {}): {msg}", Num(t), Num(h)),
+        );
+    }
+
+    /// The shared non-finite check of what the model computed (after
+    /// `exit_initialization` and every `do_step`): every Real output, local and calculated
+    /// parameter must be finite. One pass over the precomputed lenses, no allocation; the
+    /// message (naming the variables) only on failure. `function` prefixes the message.
+    #[inline]
+    fn check_computed(&mut self, function: &str) -> Result<(), String> {
+        let mut acc = 0.0;
+        for (lens, index, _) in &self.computed {
+            acc += *lens(&mut self.model, *index) * 0.0;
+        }
+        if acc == 0.0 {
+            Ok(())
+        } else {
+            Err(self.non_finite_computed(function))
+        }
+    }
+
+    #[cold]
+    fn non_finite_computed(&mut self, function: &str) -> String {
+        let mut bad = Vec::new();
+        for (lens, index, i) in &self.computed {
+            let x = *lens(&mut self.model, *index);
+            if !x.is_finite() {
+                bad.push((*i as usize, x));
+            }
+        }
+        let prefix = if function.is_empty() {
+            String::new()
+        } else {
+            format!("{function}: ")
+        };
+        format!(
+            "{prefix}the model computed non-finite values from finite inputs: {}",
+            self.name_values(&bad)
+        )
+    }
+
+    /// Why `fmi2GetReal` refused to return the values `out` of `vrs`.
+    #[cold]
+    fn non_finite_read(&self, vrs: &[u32], out: &[f64]) -> String {
+        let bad: Vec<(usize, f64)> = vrs
+            .iter()
+            .zip(out)
+            .filter(|(_, x)| !x.is_finite())
+            .filter_map(|(vr, x)| {
+                let i = self.by_vr.get(*vr as usize)?.0;
+                Some((i as usize, *x))
+            })
+            .collect();
+        format!(
+            "fmi2GetReal: not returning non-finite values: {} (an earlier failure left them)",
+            self.name_values(&bad)
+        )
+    }
+
+    /// "`y` = NaN (value reference 2), ..." for up to five `(variable index, value)`.
+    fn name_values(&self, bad: &[(usize, f64)]) -> String {
+        let mut parts: Vec<String> = bad
+            .iter()
+            .take(5)
+            .map(|&(i, x)| {
+                let v = &self.table.vars[i];
+                format!(
+                    "`{}` = {} (value reference {})",
+                    v.name,
+                    Num(x),
+                    v.value_reference
+                )
+            })
+            .collect();
+        if bad.len() > 5 {
+            parts.push(format!("and {} more", bad.len() - 5));
+        }
+        parts.join(", ")
     }
 }

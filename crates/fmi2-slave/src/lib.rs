@@ -83,8 +83,10 @@ pub use abi::guid_or_error;
 pub use codec::EnumCodec;
 pub use ffi::Status;
 pub use html::documentation;
-pub use instance::{CallError, CallResult, Instance, MAX_VALUE_REFERENCE, TIME_TOLERANCE};
-pub use logging::{Logger, Record};
+pub use instance::{
+    CallError, CallResult, Instance, MAX_VALUE_REFERENCE, TIME_TOLERANCE, time_tolerance,
+};
+pub use logging::{Logger, Num, Record};
 pub use model::{DefaultExperiment, Experiment, Model, ModelError, StepError};
 pub use scalar::Scalar;
 pub use state::{Function, State};

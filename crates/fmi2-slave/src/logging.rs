@@ -18,6 +18,24 @@ use std::ffi::{CString, c_char};
 
 use crate::ffi::{CallbackFunctions, Status};
 
+/// A float for a log message, compact: the shortest round-trip decimal (`0.25`, `1000`)
+/// for magnitudes in [1e-4, 1e15) and zero, else the shortest round-trip scientific form
+/// (`1e308`, `-2.5e-7`), never hundreds of digits; `NaN`, `inf`, `-inf` as they are.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        let a = x.abs();
+        if !x.is_finite() || a == 0.0 || (1e-4..1e15).contains(&a) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
 /// The declared `LogCategories` (name, description).
 pub const CATEGORIES: &[(&str, &str)] = &[
     (
@@ -277,6 +295,23 @@ mod tests {
                 ),
             ]
         );
+    }
+
+    #[test]
+    fn numbers_are_compact() {
+        let n = |x: f64| Num(x).to_string();
+        assert_eq!(n(1e308), "1e308");
+        assert_eq!(n(-2.5e-7), "-2.5e-7");
+        assert_eq!(n(f64::MIN_POSITIVE), "2.2250738585072014e-308");
+        assert_eq!(n(0.25), "0.25");
+        assert_eq!(n(1000.0), "1000");
+        assert_eq!(n(0.001), "0.001");
+        assert_eq!(n(0.0), "0");
+        assert_eq!(n(-0.0), "-0");
+        assert_eq!(n(f64::NAN), "NaN");
+        assert_eq!(n(f64::NEG_INFINITY), "-inf");
+        assert_eq!(n(1e15), "1e15");
+        assert_eq!(n(0.1 + 0.2), "0.30000000000000004");
     }
 
     #[test]

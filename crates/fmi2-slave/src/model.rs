@@ -5,6 +5,7 @@ use std::path::Path;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
+use crate::state::State;
 use crate::variables::Table;
 
 /// `DefaultExperiment` of modelDescription.xml (section 2.2.5); `None` leaves an attribute out.
@@ -115,4 +116,12 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + Sized + 'static {
 
     /// `fmi2Terminate`.
     fn terminate(&mut self) {}
+
+    /// `fmi2DeSerializeFMUstate`: invariants of a deserialized model the layer cannot see
+    /// (it has already checked the machine state, the times and that every Real variable
+    /// is finite); `state` is the machine state the FMU state was saved in. An `Err` refuses
+    /// the state with its message. The default accepts every state.
+    fn validate_state(&self, _state: State) -> Result<(), String> {
+        Ok(())
+    }
 }

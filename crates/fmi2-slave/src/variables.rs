@@ -284,7 +284,7 @@ macro_rules! fmi_enum {
     };
 }
 
-type Lens<M, T> = Arc<dyn for<'a> Fn(&'a mut M, usize) -> &'a mut T + Send + Sync>;
+pub(crate) type Lens<M, T> = Arc<dyn for<'a> Fn(&'a mut M, usize) -> &'a mut T + Send + Sync>;
 type EnumGet<M> = Arc<dyn Fn(&mut M, usize) -> i32 + Send + Sync>;
 type EnumSet<M> = Arc<dyn Fn(&mut M, usize, i32) + Send + Sync>;
 

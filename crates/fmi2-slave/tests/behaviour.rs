@@ -224,8 +224,9 @@ fn do_step_checks() {
     let lib = common::lib();
     let log = Log::default();
     let cases: &[(f64, f64, &str)] = &[
-        (0.0, 0.0, "communicationStepSize = 0 must be > 0"),
-        (0.0, -0.1, "must be > 0"),
+        (0.0, 0.0, "communicationStepSize = 0 must be finite and > 0"),
+        (0.0, -0.1, "must be finite and > 0"),
+        (0.0, f64::INFINITY, "= inf must be finite"),
         (0.5, 0.1, "currentCommunicationPoint = 0.5 differs"),
         (0.0, 20.0, "beyond stopTime = 10"),
     ];
@@ -236,7 +237,7 @@ fn do_step_checks() {
         assert!(e.iter().any(|m| m.contains(expected)), "{t} {h}: {e:?}");
         lib.free(c);
     }
-    // Round-off in the communication point is tolerated (relative 1e-9).
+    // Round-off in the communication point is tolerated (1e-9 relative to max(1, |t|)).
     let c = initialized(&lib, &log, Some(10.0));
     assert_eq!(lib.do_step(c, 0.0, 0.1), OK);
     assert_eq!(lib.do_step(c, 0.1 + 1e-15, 0.1), OK);
@@ -315,7 +316,8 @@ fn fmu_state_errors() {
     lib.free(c);
 
     let bad_cases: Vec<(Vec<u8>, &str)> = vec![
-        (b"garbage".to_vec(), "truncated"),
+        (b"garbage".to_vec(), "bad format tag"),
+        (b"FMI2SLVS\x02\0\0\0".to_vec(), "truncated"),
         (
             {
                 let mut b = bytes.clone();
@@ -335,19 +337,19 @@ fn fmu_state_errors() {
         (
             {
                 let mut b = bytes.clone();
-                b[17] ^= 1;
+                b[40] ^= 1;
                 b
             },
-            "belongs to the FMU with GUID",
+            "checksum",
         ),
-        (bytes[..bytes.len() - 1].to_vec(), "truncated"),
+        (bytes[..bytes.len() - 1].to_vec(), "header says"),
         (
             {
                 let mut b = bytes.clone();
                 b.push(0);
                 b
             },
-            "unexpected bytes",
+            "header says",
         ),
     ];
     for (bad, expected) in bad_cases {
