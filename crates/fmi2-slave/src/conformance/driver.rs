@@ -125,6 +125,22 @@ impl Lib {
         resources: Option<&str>,
         logging_on: bool,
     ) -> fmi2Component {
+        let name = CString::new(name).unwrap();
+        let guid = CString::new(guid).unwrap();
+        let res = resources.map(|r| CString::new(r).unwrap());
+        self.instantiate_raw(log, &name, ty, &guid, res.as_deref(), logging_on)
+    }
+
+    /// `fmi2Instantiate` with the strings as C strings (any bytes but NUL, also not UTF-8).
+    pub fn instantiate_raw(
+        &self,
+        log: &Log,
+        name: &CStr,
+        ty: c_uint,
+        guid: &CStr,
+        res: Option<&CStr>,
+        logging_on: bool,
+    ) -> fmi2Component {
         let callbacks = CallbackFunctions {
             logger: Some(unsafe {
                 std::mem::transmute::<
@@ -144,9 +160,6 @@ impl Lib {
             step_finished: None,
             component_environment: log as *const Log as *mut c_void,
         };
-        let name = CString::new(name).unwrap();
-        let guid = CString::new(guid).unwrap();
-        let res = resources.map(|r| CString::new(r).unwrap());
         let f = sym!(
             self,
             "fmi2Instantiate",
@@ -203,6 +216,61 @@ impl Lib {
                 stop.unwrap_or(0.0),
             )
         }
+    }
+
+    /// `fmi2SetupExperiment` with every argument (`None`: not defined).
+    pub fn setup_with(
+        &self,
+        c: fmi2Component,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> u32 {
+        let f = sym!(
+            self,
+            "fmi2SetupExperiment",
+            unsafe extern "C" fn(fmi2Component, c_int, f64, f64, c_int, f64) -> c_uint
+        );
+        unsafe {
+            f(
+                c,
+                c_int::from(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
+                start,
+                c_int::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        }
+    }
+
+    /// The getter `name` (`fmi2GetReal`, ...) with raw pointers (NULL allowed).
+    pub fn get_raw(
+        &self,
+        name: &str,
+        c: fmi2Component,
+        vrs: *const u32,
+        n: usize,
+        out: *mut c_void,
+    ) -> u32 {
+        let f: libloading::Symbol<
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut c_void) -> c_uint,
+        > = unsafe { self.lib.get(name.as_bytes()) }.expect(name);
+        unsafe { f(c, vrs, n, out) }
+    }
+
+    /// The setter `name` (`fmi2SetReal`, ...) with raw pointers (NULL allowed).
+    pub fn set_raw(
+        &self,
+        name: &str,
+        c: fmi2Component,
+        vrs: *const u32,
+        n: usize,
+        values: *const c_void,
+    ) -> u32 {
+        let f: libloading::Symbol<
+            unsafe extern "C" fn(fmi2Component, *const u32, usize, *const c_void) -> c_uint,
+        > = unsafe { self.lib.get(name.as_bytes()) }.expect(name);
+        unsafe { f(c, vrs, n, values) }
     }
 
     pub fn enter_init(&self, c: fmi2Component) -> u32 {

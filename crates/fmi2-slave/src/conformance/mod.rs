@@ -50,6 +50,7 @@
 //! ```
 
 mod driver;
+mod fuzz;
 mod runs;
 mod table;
 
@@ -60,6 +61,10 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 pub use driver::{Lib, Log, Logged};
+pub use fuzz::{
+    CorruptionReport, FuzzReport, Rng, check_corrupted_states, check_forged_states,
+    check_time_points, fuzz_call_sequences, sequences_from_env,
+};
 pub use runs::{
     NonFinite, Sample, Scenario, check_concurrent_instances, check_fmu_state_round_trip,
     check_non_finite_inputs, native_non_finite_inputs,
