@@ -642,17 +642,17 @@ impl<M: Model> Instance<M> {
     fn get_real_body(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<Status, String> {
         Self::same_length("fmi2GetReal", vrs.len(), out.len())?;
         self.refresh_initial("fmi2GetReal")?;
-        let mut acc = 0.0;
+        let mut non_finite = false;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let i = self.var("fmi2GetReal", *vr, &[Type::Real])?;
             let v = &self.table.vars[i];
             if let Value::Real { lens, .. } = &v.value {
                 *o = *lens(&mut self.model, v.index);
-                // x * 0 is (+-)0 for finite x and NaN otherwise: one test after the loop.
-                acc += *o * 0.0;
+                // Branch-free; one test after the loop.
+                non_finite |= !o.is_finite();
             }
         }
-        if acc != 0.0 {
+        if non_finite {
             return Err(self.non_finite_read(vrs, out));
         }
         Ok(Status::Ok)
@@ -955,11 +955,11 @@ impl<M: Model> Instance<M> {
     /// message (naming the variables) only on failure. `function` prefixes the message.
     #[inline]
     fn check_computed(&mut self, function: &str) -> Result<(), String> {
-        let mut acc = 0.0;
+        let mut non_finite = false;
         for (lens, index, _) in &self.computed {
-            acc += *lens(&mut self.model, *index) * 0.0;
+            non_finite |= !lens(&mut self.model, *index).is_finite();
         }
-        if acc == 0.0 {
+        if !non_finite {
             Ok(())
         } else {
             Err(self.non_finite_computed(function))

@@ -53,7 +53,8 @@
 //! 4. The reliability tests of the shipped binary: with the dev-dependency
 //!    `fmi2-slave = { features = ["conformance"] }`, call the checks of `fmi2_slave::conformance` on
 //!    `conformance::Fmu::<Model>::built()` (state table, FMU state round trip, concurrent
-//!    instances, non-finite inputs) and write the model's failure cases with
+//!    instances, non-finite inputs, time points, corrupted and forged FMU states, random
+//!    call sequences) and write the model's failure cases with
 //!    `conformance::Instance::expect`; see `fmu/*/tests/`.
 //!
 //! Vectors: `t.reals(vr0, "q", 7, |m: &mut M, i| &mut m.q[i])` declares `q[1]`..`q[7]` with

@@ -8,8 +8,6 @@
 
 mod common;
 
-use std::ffi::CStr;
-
 use common::{Log, vr};
 use fmi2_slave::conformance::{
     ERROR, OK, Scalar, Scenario, check_corrupted_states, check_forged_states, check_time_points,
@@ -172,7 +170,7 @@ fn non_utf8_strings_are_reported_as_such() {
     let lib = common::lib();
     let log = Log::default();
     let guid = std::ffi::CString::new(lib.guid.clone()).unwrap();
-    let bad = CStr::from_bytes_with_nul(b"file:///tmp/\xff\xfe\0").unwrap();
+    let bad = c"file:///tmp/\xff\xfe";
     let c = lib.instantiate_raw(&log, c"inst", 1, &guid, Some(bad), false);
     assert!(!c.is_null());
     let msgs = log.take();
@@ -190,7 +188,7 @@ fn non_utf8_strings_are_reported_as_such() {
             .any(|m| m.message.contains("fmuResourceLocation is NULL"))
     );
     lib.free(c);
-    let name = CStr::from_bytes_with_nul(b"in\xffst\0").unwrap();
+    let name = c"in\xffst";
     let c = lib.instantiate_raw(&log, name, 1, &guid, None, false);
     assert!(c.is_null());
     assert!(

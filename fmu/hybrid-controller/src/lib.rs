@@ -5,7 +5,7 @@
 //! of length h, and the outputs after the step are that tick's command. No direct
 //! feedthrough.
 
-use fmi2_slave::{Experiment, Model, ModelError, StepError, Table, units};
+use fmi2_slave::{Experiment, Model, ModelError, State, StepError, Table, units};
 use hybrid::{Controller, Inputs, Outputs, Params};
 use serde::{Deserialize, Serialize};
 
@@ -110,6 +110,28 @@ impl Model for HybridController {
             rate_limited: 0,
             saturated: 0,
             controller: None,
+        }
+    }
+
+    /// A restored FMU state has the controller exactly when it was saved after
+    /// `fmi2ExitInitializationMode` (StepComplete, StepFailed, Terminated) and not before
+    /// (Instantiated, InitializationMode); in Error either is possible.
+    fn validate_state(&self, state: State) -> Result<(), String> {
+        let initialized = matches!(
+            state,
+            State::StepComplete | State::StepFailed | State::Terminated
+        );
+        let before = matches!(state, State::Instantiated | State::InitializationMode);
+        match (self.controller.is_some(), initialized, before) {
+            (false, true, _) => Err(format!(
+                "machine state {} without the controller of an initialized instance",
+                state.name()
+            )),
+            (true, _, true) => Err(format!(
+                "machine state {} with the controller of an initialized instance",
+                state.name()
+            )),
+            _ => Ok(()),
         }
     }
 

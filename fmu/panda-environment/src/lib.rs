@@ -1,7 +1,7 @@
 //! `PandaEnvironment.fmu`: the thin FMI adapter over [`plant`]. The variable table below is
 //! the FMU's whole interface (INTERFACE.md, PandaEnvironment); the behaviour is the plant's.
 
-use fmi2_slave::{Experiment, Model, ModelError, StepError, Table, units};
+use fmi2_slave::{Experiment, Model, ModelError, State, StepError, Table, units};
 use plant::{Plant, PlantError, PlantInputs, PlantMode, PlantOutputs, PlantParams};
 use serde::{Deserialize, Serialize};
 
@@ -229,6 +229,28 @@ impl Model for PandaEnvironment {
             inputs: PlantInputs::default(),
             outputs,
             plant: None,
+        }
+    }
+
+    /// A restored FMU state has the plant exactly when it was saved after
+    /// `fmi2ExitInitializationMode` (StepComplete, StepFailed, Terminated) and not before
+    /// (Instantiated, InitializationMode); in Error either is possible.
+    fn validate_state(&self, state: State) -> Result<(), String> {
+        let initialized = matches!(
+            state,
+            State::StepComplete | State::StepFailed | State::Terminated
+        );
+        let before = matches!(state, State::Instantiated | State::InitializationMode);
+        match (self.plant.is_some(), initialized, before) {
+            (false, true, _) => Err(format!(
+                "machine state {} without the plant of an initialized instance",
+                state.name()
+            )),
+            (true, _, true) => Err(format!(
+                "machine state {} with the plant of an initialized instance",
+                state.name()
+            )),
+            _ => Ok(()),
         }
     }
 

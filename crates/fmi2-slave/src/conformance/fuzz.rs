@@ -700,7 +700,13 @@ impl<'f, M: Model> Fuzz<'f, '_, '_, M> {
                     match self.rng.below(3) {
                         0 => vrs.push(999_999),
                         1 => vrs.push(self.wrong_type(k)),
-                        _ => null = true,
+                        _ => {
+                            // A NULL array of n > 0 values.
+                            if vrs.is_empty() {
+                                vrs.push(1);
+                            }
+                            null = true;
+                        }
                     }
                 }
                 // Getters compute nothing outside initialization mode and Error; there
@@ -952,10 +958,10 @@ impl<'f, M: Model> Fuzz<'f, '_, '_, M> {
     fn wrong_type(&mut self, k: usize) -> u32 {
         for j in [1, 2, 3, 0] {
             let j = (k + j) % 4;
-            if j != k && !(k == 1 && j == 1) {
-                if let Some(v) = self.var(j) {
-                    return v.value_reference;
-                }
+            if j != k
+                && let Some(v) = self.var(j)
+            {
+                return v.value_reference;
             }
         }
         999_998

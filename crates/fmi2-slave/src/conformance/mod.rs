@@ -17,6 +17,16 @@
 //!     refused with a message naming the input, the outputs stay finite and unchanged.
 //!   - [`native_non_finite_inputs`]: the model's own defence behind that check, without the
 //!     C layer: NaN written straight into each Real input, then `Model::do_step`.
+//!   - [`check_time_points`]: `fmi2DoStep` from a communication point that is not the FMU's
+//!     time is refused for any step size; a master's rounding of it is accepted.
+//!   - [`check_corrupted_states`]: every single-bit flip (of the header and the layer's
+//!     fields, and of the model's bytes or a seeded sample), every truncation, extensions and
+//!     random blobs of a real serialized state are refused; the instance recovers.
+//!   - [`check_forged_states`]: states with a valid checksum but impossible content
+//!     (machine state, times, NaN or inf in each Real variable, GUID, version) are refused
+//!     with their reason.
+//!   - [`fuzz_call_sequences`]: seeded random call sequences with random (also bad)
+//!     arguments against the standard's state table; no NaN or inf out of `fmi2GetReal`.
 //!   - [`Instance`]: by-name get/set, [`Instance::expect`] (status and logged text),
 //!     [`Instance::assert_outputs_finite`] for the model-specific failure tests.
 //! - **model-specific, in the FMU crate's tests**: a [`Scenario`] (which parameters and
