@@ -88,7 +88,9 @@ pub use instance::{
     CallError, CallResult, Instance, MAX_VALUE_REFERENCE, TIME_TOLERANCE, time_tolerance,
 };
 pub use logging::{Logger, Num, Record};
-pub use model::{DefaultExperiment, Experiment, Model, ModelError, StepError};
+pub use model::{
+    DefaultExperiment, Experiment, Model, ModelError, StepError, built_exactly_after_initialization,
+};
 pub use scalar::Scalar;
 pub use state::{Function, State};
 pub use variables::{

@@ -125,3 +125,31 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + Sized + 'static {
         Ok(())
     }
 }
+
+/// The check of [`Model::validate_state`] for a model that builds its library object (`what`:
+/// "the controller", "the plant") in `exit_initialization`: a restored FMU state has it
+/// exactly when it was saved after `fmi2ExitInitializationMode` (StepComplete, StepFailed,
+/// Terminated) and not before (Instantiated, InitializationMode); in Error either is
+/// possible.
+pub fn built_exactly_after_initialization(
+    what: &str,
+    built: bool,
+    state: State,
+) -> Result<(), String> {
+    let initialized = matches!(
+        state,
+        State::StepComplete | State::StepFailed | State::Terminated
+    );
+    let before = matches!(state, State::Instantiated | State::InitializationMode);
+    match (built, initialized, before) {
+        (false, true, _) => Err(format!(
+            "machine state {} without {what} of an initialized instance",
+            state.name()
+        )),
+        (true, _, true) => Err(format!(
+            "machine state {} with {what} of an initialized instance",
+            state.name()
+        )),
+        _ => Ok(()),
+    }
+}

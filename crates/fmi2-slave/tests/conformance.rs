@@ -7,31 +7,10 @@
 
 mod common;
 
+use common::scenario;
 use fmi2_slave::conformance::{
-    Scalar, Scenario, check_concurrent_instances, check_fmu_state_round_trip,
-    check_non_finite_inputs,
+    check_concurrent_instances, check_fmu_state_round_trip, check_non_finite_inputs,
 };
-
-fn parameters(k: usize) -> Vec<(&'static str, Scalar)> {
-    vec![
-        ("T", Scalar::Real(0.1 + 0.01 * k as f64)),
-        ("k", Scalar::Real(1.0 + 0.1 * k as f64)),
-        ("substeps", Scalar::Integer(1 + (k % 3) as i32)),
-    ]
-}
-
-fn inputs(k: usize, n: usize) -> Vec<(&'static str, f64)> {
-    vec![("u", (n as f64 * 0.01 + k as f64).cos())]
-}
-
-fn scenario(steps: usize) -> Scenario<'static> {
-    Scenario {
-        step: 0.002,
-        steps,
-        parameters: &parameters,
-        inputs: &inputs,
-    }
-}
 
 #[test]
 fn fmu_state_round_trip() {

@@ -8,32 +8,11 @@
 
 mod common;
 
-use common::{Log, vr};
+use common::{Log, scenario, vr};
 use fmi2_slave::conformance::{
-    ERROR, OK, Scalar, Scenario, check_corrupted_states, check_forged_states, check_time_points,
-    fuzz_call_sequences, sequences_from_env,
+    ERROR, OK, check_corrupted_states, check_forged_states, check_time_points, fuzz_call_sequences,
+    sequences_from_env,
 };
-
-fn parameters(k: usize) -> Vec<(&'static str, Scalar)> {
-    vec![
-        ("T", Scalar::Real(0.1 + 0.01 * k as f64)),
-        ("k", Scalar::Real(1.0 + 0.1 * k as f64)),
-        ("substeps", Scalar::Integer(1 + (k % 3) as i32)),
-    ]
-}
-
-fn inputs(k: usize, n: usize) -> Vec<(&'static str, f64)> {
-    vec![("u", (n as f64 * 0.01 + k as f64).cos())]
-}
-
-fn scenario(steps: usize) -> Scenario<'static> {
-    Scenario {
-        step: 0.002,
-        steps,
-        parameters: &parameters,
-        inputs: &inputs,
-    }
-}
 
 /// At FMU time 1.0, doStep(0.5, 1e9), one step back or skipped are refused for any step
 /// size; 1.0 +- 1e-13 (a master's rounding) is accepted.

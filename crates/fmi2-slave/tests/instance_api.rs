@@ -134,15 +134,7 @@ const CALLS: &[(Function, Call)] = &[
 /// logger, and leaves the instance in `Error` (or `Fatal`).
 #[test]
 fn every_method_in_every_state_follows_the_standards_table() {
-    const STATES: [State; 7] = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::StepFailed,
-        State::Terminated,
-        State::Error,
-        State::Fatal,
-    ];
+    const STATES: [State; 7] = common::REACHABLE;
     let mut cells = 0;
     for &(f, call) in CALLS {
         for s in STATES {

@@ -35,15 +35,7 @@ fn every_function_in_every_state() {
 /// The crate's own table agrees with the standard's, for the reachable states.
 #[test]
 fn crate_table_matches_standard() {
-    const STATES: [State; 7] = [
-        State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::StepFailed,
-        State::Terminated,
-        State::Error,
-        State::Fatal,
-    ];
+    const STATES: [State; 7] = common::REACHABLE;
     for &f in Function::ALL {
         if f == Function::Instantiate || f == Function::FreeInstance {
             continue;

@@ -113,26 +113,13 @@ impl Model for HybridController {
         }
     }
 
-    /// A restored FMU state has the controller exactly when it was saved after
-    /// `fmi2ExitInitializationMode` (StepComplete, StepFailed, Terminated) and not before
-    /// (Instantiated, InitializationMode); in Error either is possible.
+    /// A restored FMU state has the controller exactly after initialization.
     fn validate_state(&self, state: State) -> Result<(), String> {
-        let initialized = matches!(
+        fmi2_slave::built_exactly_after_initialization(
+            "the controller",
+            self.controller.is_some(),
             state,
-            State::StepComplete | State::StepFailed | State::Terminated
-        );
-        let before = matches!(state, State::Instantiated | State::InitializationMode);
-        match (self.controller.is_some(), initialized, before) {
-            (false, true, _) => Err(format!(
-                "machine state {} without the controller of an initialized instance",
-                state.name()
-            )),
-            (true, _, true) => Err(format!(
-                "machine state {} with the controller of an initialized instance",
-                state.name()
-            )),
-            _ => Ok(()),
-        }
+        )
     }
 
     /// Builds the controller; the outputs at the start time are its hold command for the

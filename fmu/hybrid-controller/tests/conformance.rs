@@ -194,27 +194,7 @@ fn random_call_sequences_follow_the_state_table() {
 /// exists exactly in the states after initialization.
 #[test]
 fn a_restored_state_has_the_controller_exactly_after_initialization() {
-    use fmi2_slave::{Experiment, Model, State};
-    let mut m = HybridController::new();
-    for s in [State::Instantiated, State::InitializationMode, State::Error] {
-        assert_eq!(m.validate_state(s), Ok(()));
-    }
-    let e = m.validate_state(State::StepComplete).unwrap_err();
-    assert!(e.contains("StepComplete without the controller"), "{e}");
-    let experiment = Experiment {
-        start_time: 0.0,
-        stop_time: None,
-        tolerance: None,
-    };
-    m.exit_initialization(&experiment).unwrap();
-    for s in [
-        State::StepComplete,
-        State::StepFailed,
-        State::Terminated,
-        State::Error,
-    ] {
-        assert_eq!(m.validate_state(s), Ok(()));
-    }
-    let e = m.validate_state(State::Instantiated).unwrap_err();
-    assert!(e.contains("Instantiated with the controller"), "{e}");
+    fmi2_slave::conformance::check_built_exactly_after_initialization::<HybridController>(
+        "the controller",
+    );
 }

@@ -232,26 +232,9 @@ impl Model for PandaEnvironment {
         }
     }
 
-    /// A restored FMU state has the plant exactly when it was saved after
-    /// `fmi2ExitInitializationMode` (StepComplete, StepFailed, Terminated) and not before
-    /// (Instantiated, InitializationMode); in Error either is possible.
+    /// A restored FMU state has the plant exactly after initialization.
     fn validate_state(&self, state: State) -> Result<(), String> {
-        let initialized = matches!(
-            state,
-            State::StepComplete | State::StepFailed | State::Terminated
-        );
-        let before = matches!(state, State::Instantiated | State::InitializationMode);
-        match (self.plant.is_some(), initialized, before) {
-            (false, true, _) => Err(format!(
-                "machine state {} without the plant of an initialized instance",
-                state.name()
-            )),
-            (true, _, true) => Err(format!(
-                "machine state {} with the plant of an initialized instance",
-                state.name()
-            )),
-            _ => Ok(()),
-        }
+        fmi2_slave::built_exactly_after_initialization("the plant", self.plant.is_some(), state)
     }
 
     fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), ModelError> {

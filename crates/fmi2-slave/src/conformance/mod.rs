@@ -76,8 +76,9 @@ pub use fuzz::{
     check_time_points, fuzz_call_sequences, sequences_from_env,
 };
 pub use runs::{
-    NonFinite, Sample, Scenario, check_concurrent_instances, check_fmu_state_round_trip,
-    check_non_finite_inputs, native_non_finite_inputs,
+    NonFinite, Sample, Scenario, check_built_exactly_after_initialization,
+    check_concurrent_instances, check_fmu_state_round_trip, check_non_finite_inputs,
+    native_non_finite_inputs,
 };
 pub use table::{Hook, Hooks, StateTableReport, check_state_table, standard_allows};
 

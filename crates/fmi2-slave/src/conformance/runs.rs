@@ -371,3 +371,33 @@ pub fn native_non_finite_inputs<M: Model>(scenario: &Scenario) -> Vec<(String, N
     }
     outcomes
 }
+
+/// The model's own check of a restored FMU state for a model that builds its library object
+/// (`what`: "the controller") in `exit_initialization`
+/// ([`crate::built_exactly_after_initialization`]): before initialization only states saved
+/// before it are accepted, after it only states saved after it; Error accepts both.
+pub fn check_built_exactly_after_initialization<M: Model>(what: &str) {
+    use crate::state::State;
+    let mut m = M::new();
+    for s in [State::Instantiated, State::InitializationMode, State::Error] {
+        assert_eq!(m.validate_state(s), Ok(()));
+    }
+    let e = m.validate_state(State::StepComplete).unwrap_err();
+    assert!(e.contains(&format!("StepComplete without {what}")), "{e}");
+    let experiment = Experiment {
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+    };
+    m.exit_initialization(&experiment).unwrap();
+    for s in [
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ] {
+        assert_eq!(m.validate_state(s), Ok(()));
+    }
+    let e = m.validate_state(State::Instantiated).unwrap_err();
+    assert!(e.contains(&format!("Instantiated with {what}")), "{e}");
+}

@@ -68,3 +68,37 @@ pub fn lib() -> Lib {
 pub fn fmu() -> fmi2_slave::conformance::Fmu<first_order::FirstOrder> {
     fmi2_slave::conformance::Fmu::load(&example_library())
 }
+
+/// FirstOrder's scenario of the conformance checks: parameters of instance k, the input u at
+/// step n, `steps` steps of 2 ms.
+pub fn scenario(steps: usize) -> fmi2_slave::conformance::Scenario<'static> {
+    use fmi2_slave::conformance::Scalar;
+    fn parameters(k: usize) -> Vec<(&'static str, Scalar)> {
+        vec![
+            ("T", Scalar::Real(0.1 + 0.01 * k as f64)),
+            ("k", Scalar::Real(1.0 + 0.1 * k as f64)),
+            ("substeps", Scalar::Integer(1 + (k % 3) as i32)),
+        ]
+    }
+    fn inputs(k: usize, n: usize) -> Vec<(&'static str, f64)> {
+        vec![("u", (n as f64 * 0.01 + k as f64).cos())]
+    }
+    fmi2_slave::conformance::Scenario {
+        step: 0.002,
+        steps,
+        parameters: &parameters,
+        inputs: &inputs,
+    }
+}
+
+/// The states a call sequence can reach (all but StepInProgress and StepCanceled: the
+/// layer's steps are synchronous).
+pub const REACHABLE: [fmi2_slave::State; 7] = [
+    fmi2_slave::State::Instantiated,
+    fmi2_slave::State::InitializationMode,
+    fmi2_slave::State::StepComplete,
+    fmi2_slave::State::StepFailed,
+    fmi2_slave::State::Terminated,
+    fmi2_slave::State::Error,
+    fmi2_slave::State::Fatal,
+];
