@@ -90,6 +90,26 @@ impl<'a> Probes<'a> {
             .unwrap_or(0)
     }
 
+    /// Every probed variable of instance `instance` (an index into `plan.instances`): its
+    /// name and series, in probe order.
+    pub fn of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Vec<f64>)> + '_ {
+        let width = self.plan.probes.len();
+        let skip = self
+            .plan
+            .instances
+            .get(instance)
+            .map_or(0, |i| i.name.len() + 1);
+        self.plan
+            .probes
+            .iter()
+            .enumerate()
+            .filter(move |(_, (_, slot))| slot.instance == instance)
+            .map(move |(k, (full, _))| {
+                let series = self.data.chunks_exact(width).map(|row| row[k]).collect();
+                (&full[skip..], series)
+            })
+    }
+
     /// The series of variable `name` of instance `instance` (an index into
     /// `plan.instances`), when it was probed.
     pub fn series(&self, instance: usize, name: &str) -> Option<Vec<f64>> {

@@ -159,20 +159,20 @@ impl Hook for SwitchMetrics {
     }
 
     fn metrics(&self, plan: &Plan, probes: &Probes<'_>) -> Metrics {
-        let fmus: Vec<Arc<Fmu>> = plan.instances.iter().map(|i| i.fmu.clone()).collect();
+        let ids = || {
+            plan.instances
+                .iter()
+                .map(|i| i.fmu.description.model_identifier.as_str())
+        };
         let mut s = Signals {
             step: probes.step(),
             ..Signals::default()
         };
-        if let Some(c) = instance_of(&fmus, CONTROLLER) {
-            for name in controller_probes(&fmus[c]) {
-                if let Some(series) = probes.series(c, &name) {
-                    s.controller.insert(name, series);
-                }
-            }
+        if let Some(c) = ids().position(|id| id == CONTROLLER) {
+            s.controller = probes.of(c).map(|(n, v)| (n.to_string(), v)).collect();
             s.rate_max = rate_max(plan, c);
         }
-        if let Some(p) = instance_of(&fmus, PLANT) {
+        if let Some(p) = ids().position(|id| id == PLANT) {
             s.plant_fz = probes.series(p, "F_ext[3]");
         }
         evaluate(&s)
