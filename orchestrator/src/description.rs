@@ -92,6 +92,41 @@ pub struct ModelDescription {
     pub(crate) by_name: HashMap<String, usize>,
 }
 
+/// The attribute names in which FMI 2.0 and 3.0 spell the same thing differently.
+pub(crate) struct Spelling {
+    /// The root's attribute that the FMU's instantiation checks against (2.0 guid, 3.0
+    /// instantiationToken).
+    pub token: &'static str,
+    pub get_and_set_state: &'static str,
+    pub serialize_state: &'static str,
+    /// 3.0 has no canInterpolateInputs.
+    pub interpolate_inputs: Option<&'static str>,
+}
+
+pub(crate) const FMI2: Spelling = Spelling {
+    token: "guid",
+    get_and_set_state: "canGetAndSetFMUstate",
+    serialize_state: "canSerializeFMUstate",
+    interpolate_inputs: Some("canInterpolateInputs"),
+};
+
+pub(crate) const FMI3: Spelling = Spelling {
+    token: "instantiationToken",
+    get_and_set_state: "canGetAndSetFMUState",
+    serialize_state: "canSerializeFMUState",
+    interpolate_inputs: None,
+};
+
+/// What each version's reader parses its own way.
+pub(crate) struct Parts {
+    pub model_identifier: String,
+    pub default_experiment: DefaultExperiment,
+    pub variables: Vec<Variable>,
+    pub units: HashMap<String, UnitDef>,
+    pub enums: HashMap<String, EnumType>,
+    pub fmi3: Option<Layout3>,
+}
+
 /// The FMI 3.0 types this master imports, and the trait channel each goes through:
 /// Float64 -> Real, Int32/Int64 -> Integer (Int64 range-checked), Boolean -> Boolean,
 /// Enumeration (an Int64 in 3.0) -> Integer, String -> String (set only).
@@ -358,25 +393,51 @@ impl ModelDescription {
                 description: sv.attribute("description").unwrap_or("").to_string(),
             });
         }
-        let by_name = variables
+        ModelDescription::assemble(
+            root,
+            cs,
+            &FMI2,
+            Parts {
+                model_identifier,
+                default_experiment,
+                variables,
+                units,
+                enums,
+                fmi3: None,
+            },
+        )
+    }
+
+    /// The description from what the 2.0 and 3.0 readers parsed their own way (`parts`) and
+    /// the root's and `<CoSimulation>`'s attributes, read under the version's `spelling`.
+    pub(crate) fn assemble(
+        root: roxmltree::Node,
+        cs: roxmltree::Node,
+        spelling: &Spelling,
+        parts: Parts,
+    ) -> Result<ModelDescription> {
+        let by_name = parts
+            .variables
             .iter()
             .enumerate()
             .map(|(i, v)| (v.name.clone(), i))
             .collect();
         Ok(ModelDescription {
-            fmi_version,
+            fmi_version: root.attribute("fmiVersion").unwrap_or("").to_string(),
             model_name: root.attribute("modelName").unwrap_or("").to_string(),
             guid: root
-                .attribute("guid")
-                .context("modelDescription.xml has no guid")?
+                .attribute(spelling.token)
+                .with_context(|| format!("modelDescription.xml has no {}", spelling.token))?
                 .to_string(),
             description: root.attribute("description").unwrap_or("").to_string(),
             generation_tool: root.attribute("generationTool").unwrap_or("").to_string(),
-            model_identifier,
+            model_identifier: parts.model_identifier,
             can_handle_variable_step: attr_bool(cs, "canHandleVariableCommunicationStepSize"),
-            can_get_and_set_state: attr_bool(cs, "canGetAndSetFMUstate"),
-            can_serialize_state: attr_bool(cs, "canSerializeFMUstate"),
-            can_interpolate_inputs: attr_bool(cs, "canInterpolateInputs"),
+            can_get_and_set_state: attr_bool(cs, spelling.get_and_set_state),
+            can_serialize_state: attr_bool(cs, spelling.serialize_state),
+            can_interpolate_inputs: spelling
+                .interpolate_inputs
+                .is_some_and(|a| attr_bool(cs, a)),
             max_output_derivative_order: cs
                 .attribute("maxOutputDerivativeOrder")
                 .and_then(|s| s.parse().ok())
@@ -386,11 +447,11 @@ impl ModelDescription {
                 cs,
                 "canBeInstantiatedOnlyOncePerProcess",
             ),
-            default_experiment,
-            variables,
-            units,
-            enums,
-            fmi3: None,
+            default_experiment: parts.default_experiment,
+            variables: parts.variables,
+            units: parts.units,
+            enums: parts.enums,
+            fmi3: parts.fmi3,
             by_name,
         })
     }

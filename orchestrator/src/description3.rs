@@ -9,8 +9,8 @@ use std::collections::HashMap;
 use anyhow::{Context, Result, bail};
 
 use crate::description::{
-    Array3, Causality, EnumType, Layout3, ModelDescription, Scalar, Type3, Variability, Variable,
-    attr_bool, parse_default_experiment, parse_units,
+    Array3, Causality, EnumType, FMI3, Layout3, ModelDescription, Parts, Scalar, Type3,
+    Variability, Variable, parse_default_experiment, parse_units,
 };
 
 /// Elements an array may have (bounds the memory a description can ask for).
@@ -146,43 +146,19 @@ fn parse(root: roxmltree::Node) -> Result<ModelDescription> {
             bail!("modelDescription.xml: more than {MAX_ELEMENTS} scalar elements");
         }
     }
-    let mut md = ModelDescription {
-        fmi_version: root.attribute("fmiVersion").unwrap_or("").to_string(),
-        model_name: root.attribute("modelName").unwrap_or("").to_string(),
-        guid: root
-            .attribute("instantiationToken")
-            .context("modelDescription.xml has no instantiationToken")?
-            .to_string(),
-        description: root.attribute("description").unwrap_or("").to_string(),
-        generation_tool: root.attribute("generationTool").unwrap_or("").to_string(),
-        model_identifier,
-        can_handle_variable_step: attr_bool(cs, "canHandleVariableCommunicationStepSize"),
-        can_get_and_set_state: attr_bool(cs, "canGetAndSetFMUState"),
-        can_serialize_state: attr_bool(cs, "canSerializeFMUState"),
-        can_interpolate_inputs: false,
-        max_output_derivative_order: cs
-            .attribute("maxOutputDerivativeOrder")
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(0),
-        needs_execution_tool: attr_bool(cs, "needsExecutionTool"),
-        can_be_instantiated_only_once_per_process: attr_bool(
-            cs,
-            "canBeInstantiatedOnlyOncePerProcess",
-        ),
-        default_experiment: parse_default_experiment(child("DefaultExperiment"))?,
-        variables,
-        units: parse_units(child("UnitDefinitions"))?,
-        enums,
-        fmi3: Some(layout),
-        by_name: HashMap::new(),
-    };
-    md.by_name = md
-        .variables
-        .iter()
-        .enumerate()
-        .map(|(i, v)| (v.name.clone(), i))
-        .collect();
-    Ok(md)
+    ModelDescription::assemble(
+        root,
+        cs,
+        &FMI3,
+        Parts {
+            model_identifier,
+            default_experiment: parse_default_experiment(child("DefaultExperiment"))?,
+            variables,
+            units: parse_units(child("UnitDefinitions"))?,
+            enums,
+            fmi3: Some(layout),
+        },
+    )
 }
 
 /// The number of elements of `node`: `None` for a scalar, `Some(n)` for one `<Dimension>`
