@@ -69,7 +69,7 @@ impl Model for FirstOrder {
             .output()
             .unit(&units::ONE)
             .desc("output");
-        t.reals(3, "e", 2, |m: &mut Self, i| &mut m.e[i])
+        t.reals_slice(3, "e", 2, |m: &mut Self| m.e.as_mut_slice())
             .output()
             .desc("e[1] = k u - y (error), e[2] = dy/dt");
         t.integer(5, "steps", |m: &mut Self, _| &mut m.steps)

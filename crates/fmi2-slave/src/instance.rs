@@ -64,12 +64,13 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use crate::clock::Clock;
+use crate::computed::Computed;
 use crate::ffi::Status;
 use crate::logging::{Logger, Num};
 use crate::model::{Experiment, Model, StepError};
 use crate::state::{Function, State};
 use crate::twins::NameSets;
-use crate::variables::{Causality, Lens, Table, Type, Value, Variable};
+use crate::variables::{Causality, Table, Type, Value, Variable};
 
 /// Marks a live instance (checked on every call, cleared on free).
 pub(crate) const INSTANCE_MAGIC: u64 = 0x4649_4d32_534c_4156;
@@ -127,10 +128,9 @@ pub struct Instance<M: Model> {
     /// per-value type check of get/set reads this compact array, not the variable.
     by_vr: Vec<(u32, Type)>,
     pub(crate) model: M,
-    /// The Real variables the model computes (outputs, locals, calculated parameters), as
-    /// (lens, element index, index into `table.vars`): the shared non-finite check after
-    /// `exit_initialization` and every `do_step` runs over this list.
-    computed: Vec<(Lens<M, f64>, usize, u32)>,
+    /// The Real variables the model computes (outputs, locals, calculated parameters): the
+    /// shared non-finite check after `exit_initialization` and every `do_step` reads them.
+    computed: Computed<M>,
     pub(crate) resources: Option<PathBuf>,
     /// The instance's time, `anchor + k h` ([`Clock`]).
     pub(crate) clock: Clock,
@@ -224,19 +224,7 @@ impl<M: Model> Instance<M> {
             }
             by_vr[vr] = (i as u32, v.ty());
         }
-        let computed = table
-            .vars
-            .iter()
-            .enumerate()
-            .filter_map(|(i, v)| match &v.value {
-                Value::Real { lens, .. }
-                    if !matches!(v.causality, Causality::Input | Causality::Parameter) =>
-                {
-                    Some((lens.clone(), v.index, i as u32))
-                }
-                _ => None,
-            })
-            .collect();
+        let computed = Computed::of(&table);
         let mut model = M::new();
         let instantiated = catch_unwind(AssertUnwindSafe(|| {
             model.instantiated(resources.as_deref())
@@ -1023,15 +1011,11 @@ impl<M: Model> Instance<M> {
 
     /// The shared non-finite check of what the model computed (after
     /// `exit_initialization` and every `do_step`): every Real output, local and calculated
-    /// parameter must be finite. One pass over the precomputed lenses, no allocation; the
-    /// message (naming the variables) only on failure. `function` prefixes the message.
+    /// parameter must be finite ([`Computed`]: one pass, no allocation); the message (naming
+    /// the variables) only on failure. `function` prefixes the message.
     #[inline]
     fn check_computed(&mut self, function: &str) -> Result<(), String> {
-        let mut non_finite = false;
-        for (lens, index, _) in &self.computed {
-            non_finite |= !lens(&mut self.model, *index).is_finite();
-        }
-        if !non_finite {
+        if self.computed.all_finite(&mut self.model) {
             Ok(())
         } else {
             Err(self.non_finite_computed(function))
@@ -1040,13 +1024,7 @@ impl<M: Model> Instance<M> {
 
     #[cold]
     fn non_finite_computed(&mut self, function: &str) -> String {
-        let mut bad = Vec::new();
-        for (lens, index, i) in &self.computed {
-            let x = *lens(&mut self.model, *index);
-            if !x.is_finite() {
-                bad.push((*i as usize, x));
-            }
-        }
+        let bad = self.computed.non_finite(&self.table, &mut self.model);
         let prefix = if function.is_empty() {
             String::new()
         } else {

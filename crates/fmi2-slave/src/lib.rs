@@ -71,6 +71,7 @@
 pub mod abi;
 mod clock;
 mod codec;
+mod computed;
 #[cfg(feature = "conformance")]
 pub mod conformance;
 mod export;

@@ -296,15 +296,28 @@ macro_rules! fmi_enum {
 }
 
 pub(crate) type Lens<M, T> = Arc<dyn for<'a> Fn(&'a mut M, usize) -> &'a mut T + Send + Sync>;
+/// A whole Real vector of the model ([`Table::reals_slice`]): its elements are `lens(m)[i]`.
+pub(crate) type SliceLens<M> = Arc<dyn for<'a> Fn(&'a mut M) -> &'a mut [f64] + Send + Sync>;
 /// Reads an Integer or Enumeration value (element index as for a lens).
 pub(crate) type IntGet<M> = Arc<dyn Fn(&mut M, usize) -> i32 + Send + Sync>;
 /// Writes an Integer or Enumeration value the instance has checked (bounds or item).
 pub(crate) type IntSet<M> = Arc<dyn Fn(&mut M, usize, i32) + Send + Sync>;
 
+/// Element `i` of a [`Table::reals_slice`] vector (the explicit lifetime makes the closure
+/// over it higher-ranked).
+#[inline]
+fn element(values: &mut [f64], i: usize) -> &mut f64 {
+    &mut values[i]
+}
+
 /// The typed part of a variable: its FMI type, type-specific attributes and its lens.
 pub enum Value<M> {
     Real {
         lens: Lens<M, f64>,
+        /// The whole vector, for a variable of [`Table::reals_slice`] (the same storage as
+        /// `lens`): what reads all its elements at once, such as the instance's check that
+        /// the model computed finite values, makes one call instead of one per element.
+        slice: Option<SliceLens<M>>,
         unit: Option<&'static Unit>,
         min: Option<f64>,
         max: Option<f64>,
@@ -335,11 +348,13 @@ impl<M> Clone for Value<M> {
         match self {
             Value::Real {
                 lens,
+                slice,
                 unit,
                 min,
                 max,
             } => Value::Real {
                 lens: lens.clone(),
+                slice: slice.clone(),
                 unit: *unit,
                 min: *min,
                 max: *max,
@@ -577,6 +592,7 @@ impl<M: 'static> Table<M> {
             None,
             Value::Real {
                 lens: Arc::new(lens),
+                slice: None,
                 unit: None,
                 min: None,
                 max: None,
@@ -596,6 +612,32 @@ impl<M: 'static> Table<M> {
             Some(n),
             Value::Real {
                 lens: Arc::new(lens),
+                slice: None,
+                unit: None,
+                min: None,
+                max: None,
+            },
+        )
+    }
+
+    /// Real vector `name[1]..name[n]` with value references `vr..vr+n` over one slice of the
+    /// model: `lens(m)` returns the whole vector (at least `n` elements, which the table's
+    /// validation checks), element `i` (0-based) is `lens(m)[i]`. The same variables as
+    /// [`Table::reals`]; reading all of them (the instance's finite check after every step)
+    /// takes one call instead of `n`.
+    pub fn reals_slice<F>(&mut self, vr: u32, name: &str, n: usize, lens: F) -> Vars<'_, M>
+    where
+        F: for<'a> Fn(&'a mut M) -> &'a mut [f64] + Send + Sync + 'static,
+    {
+        let slice = Arc::new(lens);
+        let whole = slice.clone();
+        self.push(
+            vr,
+            name,
+            Some(n),
+            Value::Real {
+                lens: Arc::new(move |m: &mut M, i: usize| element(whole(m), i)),
+                slice: Some(slice),
                 unit: None,
                 min: None,
                 max: None,

@@ -161,6 +161,18 @@ pub fn validate<M: Model>(table: &Table<M>) -> Result<(), String> {
                 ));
             }
         }
+        if let Value::Real {
+            slice: Some(slice), ..
+        } = &v.value
+        {
+            let len = slice(&mut model).len();
+            if len <= v.index {
+                return Err(format!(
+                    "{at}: element {} of a vector of {len} (the slice its lens returns)",
+                    v.index + 1
+                ));
+            }
+        }
         if v.has_start() {
             match &v.value {
                 Value::Real { lens, min, max, .. } => {

@@ -31,7 +31,7 @@ use crate::admittance;
 use crate::estimator::{EstimatorSettings, StiffnessEstimator};
 use crate::impedance;
 use crate::init::{self, InitInputs};
-use crate::orientation::{pose_error_r0, pose_plus_r0, rotation_from_rpy};
+use crate::orientation::{RpyRotation, pose_error_r0, pose_plus_r0, rotation_from_rpy};
 use crate::params::{CartesianInertia, NStiffness, ParamError, Params, RobotMode, SwitchInit};
 use crate::switching::{Clock, Event, Laws, Phase};
 use crate::torque;
@@ -309,6 +309,9 @@ pub struct Controller {
     model: Panda,
     #[serde(skip)]
     data: Data,
+    /// R0 of the last setpoint orientation (the setpoint's orientation rarely changes).
+    #[serde(skip)]
+    r0: RpyRotation,
 }
 
 impl PartialEq for Controller {
@@ -336,6 +339,7 @@ impl Controller {
             outputs: Outputs::default(),
             data: Data::new(&model),
             model,
+            r0: RpyRotation::default(),
         })
     }
 
@@ -457,10 +461,11 @@ impl Controller {
     pub fn tick(&mut self, u: &Inputs, dt: f64) -> Result<&Outputs, TickError> {
         self.check_tick(u, dt)?;
         let robot = self.robot_terms(u)?;
+        let r0 = self.r0.of(u.x0[3], u.x0[4], u.x0[5]);
         let p = &self.params;
         let mut next = self.state; // work on a copy, committed at the end (State is Copy)
         next.gains_in_force(p, dt);
-        let imp = next.impedance(p, u, &robot, dt);
+        let imp = next.impedance(p, u, &robot, r0, dt);
         let mut out = Outputs {
             x: robot.x,
             mx: robot.mx.diagonal(),
@@ -495,7 +500,8 @@ impl Controller {
         let p = &self.params;
         Ok(match p.robot_mode {
             RobotMode::Panda => {
-                panda::compute_all_terms(&self.model, &mut self.data, &u.q, &u.dq)?;
+                // All terms but the TCP transform's quaternion, which the law does not read.
+                panda::compute_dynamics_terms(&self.model, &mut self.data, &u.q, &u.dq)?;
                 let d = &self.data;
                 // Eq. 5's (J^T)^+ serves the null-space projector of the torque too.
                 let (mx, jt_pinv) = match p.cartesian_inertia {
@@ -511,9 +517,9 @@ impl Controller {
                     Vector6::zeros()
                 };
                 Robot {
-                    position: d.tcp.translation.vector,
+                    position: d.tcp_position,
                     rotation: Rotation3::from_matrix_unchecked(d.tcp_rotation),
-                    x: d.pose,
+                    x: panda::pose_from_rotation_translation(&d.tcp_rotation, &d.tcp_position),
                     dx: d.twist,
                     mx,
                     jdot_qdot,
@@ -583,10 +589,16 @@ impl State {
 
     /// Step 4: e, ev, Dd (eq. 23) and F_IMP (eq. 4) for all DoFs; the estimates of x'' and
     /// F_IMP' advance by backward differences (low-pass with `deriv_cutoff`).
-    fn impedance(&mut self, p: &Params, u: &Inputs, robot: &Robot, dt: f64) -> Impedance {
+    fn impedance(
+        &mut self,
+        p: &Params,
+        u: &Inputs,
+        robot: &Robot,
+        r0: Rotation3<f64>,
+        dt: f64,
+    ) -> Impedance {
         let g = &self.gains;
         let dd = g.dd();
-        let r0 = rotation_from_rpy(u.x0[3], u.x0[4], u.x0[5]);
         let e = pose_error_r0(&robot.position, &robot.rotation, &u.x0, &r0);
         let ev = robot.dx - u.dx0;
         let (mx, jdq) = (&robot.mx, &robot.jdot_qdot);
@@ -848,17 +860,24 @@ impl Dof {
     }
 }
 
+/// Whether every value is finite, without branches (the compiler vectorises it).
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |ok, x| ok & x.is_finite())
+}
+
 /// Step 9: F_CTRL, tau, the other outputs and the state are finite (else the tick is
 /// rejected and nothing is committed).
 fn check_results(out: &Outputs, next: &State) -> Result<(), TickError> {
-    if !out.f_ctrl.iter().all(|v| v.is_finite()) {
+    if !all_finite(out.f_ctrl.as_slice()) {
         return Err(TickError::NonFiniteResult("F_ctrl"));
     }
-    if !out.tau.iter().all(|v| v.is_finite()) {
+    if !all_finite(out.tau.as_slice()) {
         return Err(TickError::NonFiniteResult("tau"));
     }
-    // Branch-free finiteness test: x * 0 is 0 for finite x and NaN otherwise.
-    let mut probe = 0.0;
+    // Branch-free: one `&` per value, no early exit and no chain of floating-point adds
+    // (a sum of x * 0 costs an add's latency per value).
+    let mut finite = true;
     for v in [
         &out.x_d,
         &out.x_ref,
@@ -874,17 +893,12 @@ fn check_results(out: &Outputs, next: &State) -> Result<(), TickError> {
         &next.acc,
         &next.df_imp,
     ] {
-        for x in v.iter() {
-            probe += x * 0.0;
-        }
+        finite &= all_finite(v.as_slice());
     }
     for d in &next.dof {
-        probe += [d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]
-            .iter()
-            .map(|x| x * 0.0)
-            .sum::<f64>();
+        finite &= all_finite(&[d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]);
     }
-    if probe != 0.0 {
+    if !finite {
         return Err(TickError::NonFiniteResult("outputs or state"));
     }
     Ok(())

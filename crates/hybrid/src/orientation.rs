@@ -12,6 +12,36 @@ pub fn rotation_from_rpy(roll: f64, pitch: f64, yaw: f64) -> Rotation3<f64> {
     Rotation3::from_euler_angles(roll, pitch, yaw)
 }
 
+/// [`rotation_from_rpy`] of the last angles asked for, recomputed only when they change
+/// (compared bit for bit, so the result is always that of `rotation_from_rpy`).
+#[derive(Clone, Copy, Debug)]
+pub struct RpyRotation {
+    angles: [u64; 3],
+    r: Rotation3<f64>,
+}
+
+impl Default for RpyRotation {
+    fn default() -> Self {
+        RpyRotation {
+            angles: [0.0f64.to_bits(); 3],
+            r: rotation_from_rpy(0.0, 0.0, 0.0),
+        }
+    }
+}
+
+impl RpyRotation {
+    /// `rotation_from_rpy(roll, pitch, yaw)`.
+    #[inline]
+    pub fn of(&mut self, roll: f64, pitch: f64, yaw: f64) -> Rotation3<f64> {
+        let angles = [roll.to_bits(), pitch.to_bits(), yaw.to_bits()];
+        if angles != self.angles {
+            self.r = rotation_from_rpy(roll, pitch, yaw);
+            self.angles = angles;
+        }
+        self.r
+    }
+}
+
 /// `[roll, pitch, yaw]` of R (inverse of [`rotation_from_rpy`]).
 pub fn rpy(r: &Rotation3<f64>) -> Vector3<f64> {
     let (roll, pitch, yaw) = r.euler_angles();
@@ -106,6 +136,27 @@ mod tests {
         assert!((rotation_from_rpy(r, p, y).matrix() - want.matrix()).norm() < 1e-15);
         let back = rpy(&want);
         assert!((back - Vector3::new(r, p, y)).norm() < 1e-14);
+    }
+
+    /// Reference: `rotation_from_rpy` itself, bit for bit, whatever the sequence of angles
+    /// (repeated, changed, signed zeros).
+    #[test]
+    fn rpy_rotation_cache_is_rotation_from_rpy() {
+        let mut cache = RpyRotation::default();
+        for (r, p, y) in [
+            (0.0, 0.0, 0.0),
+            (-0.0, 0.0, 0.0),
+            (3.1, 0.2, -0.4),
+            (3.1, 0.2, -0.4),
+            (3.1, 0.2, -0.41),
+            (0.0, 0.0, 0.0),
+            (-0.0, 0.0, 0.0),
+        ] {
+            let want = rotation_from_rpy(r, p, y);
+            let got = cache.of(r, p, y);
+            let bits = |m: &Rotation3<f64>| m.matrix().map(f64::to_bits);
+            assert_eq!(bits(&got), bits(&want), "({r}, {p}, {y})");
+        }
     }
 
     /// A rotation of angle a about a base-frame axis u applied to R0 gives the error a u, and

@@ -6,8 +6,9 @@ use crate::spatial::{Force, Inertia, Motion};
 use crate::{Matrix6x7, Matrix7, Panda, Vector7};
 
 /// Results of the last evaluation. Which fields are current depends on the function called:
-/// [`crate::compute_all_terms`] fills all of them; [`crate::forward_kinematics`] the placements,
-/// `tcp`, `tcp_rotation` and `pose`; [`crate::jacobian`] also `jacobian`; [`crate::crba`] and
+/// [`crate::compute_all_terms`] fills all of them, [`crate::compute_dynamics_terms`] all but
+/// `tcp` and `pose`; [`crate::forward_kinematics`] the placements, `tcp`, `tcp_rotation`,
+/// `tcp_position` and `pose`; [`crate::jacobian`] also `jacobian`; [`crate::crba`] and
 /// [`crate::gravity_torques`] `rotations`, `positions`, `mass` and `gravity`;
 /// [`crate::forward_dynamics`] `rotations`, `positions`, `mass`, `coriolis` and `gravity`;
 /// [`crate::rnea`] and [`crate::coriolis_matrix`] only `rotations` and `positions`.
@@ -19,6 +20,8 @@ pub struct Data {
     pub positions: [Vector3<f64>; 8],
     /// Orientation of the TCP in the base frame (same as `tcp.rotation`, as a matrix).
     pub tcp_rotation: Matrix3<f64>,
+    /// Position of the TCP in the base frame \[m\] (same as `tcp.translation`).
+    pub tcp_position: Vector3<f64>,
     /// Base -> TCP transform (`O_T_EE`).
     pub tcp: Isometry3<f64>,
     /// TCP pose `[x, y, z, roll, pitch, yaw]`, `R = Rz(yaw) Ry(pitch) Rx(roll)`.
@@ -55,6 +58,7 @@ impl Default for Data {
             rotations: [Matrix3::identity(); 8],
             positions: [Vector3::zeros(); 8],
             tcp_rotation: Matrix3::identity(),
+            tcp_position: Vector3::zeros(),
             tcp: Isometry3::identity(),
             pose: Vector6::zeros(),
             jacobian: Matrix6x7::zeros(),

@@ -8,7 +8,7 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 
 use crate::error::check_finite;
-use crate::kinematics::{body_terms, fill_jacobian, placements, tcp_terms};
+use crate::kinematics::{body_terms, fill_jacobian, placements, tcp_frame, tcp_pose};
 use crate::linalg::Cholesky;
 use crate::spatial::{Force, Motion};
 use crate::{Data, Matrix7, Panda, PandaError, Vector7};
@@ -87,11 +87,29 @@ fn dynamics_terms(model: &Panda, data: &mut Data, q: &Vector7, dq: &Vector7) {
 
 /// Everything at once (Pinocchio's `computeAllTerms`): forward kinematics and TCP pose, the TCP
 /// Jacobian `J`, twist `J q'`, `J'(q, q') q'`, `M(q)` (CRBA), `C(q, q') q'` (RNEA with `q'' = 0`
-/// and no gravity) and `g(q)`.
+/// and no gravity) and `g(q)`: [`compute_dynamics_terms`], then the TCP transform `tcp` and
+/// the pose vector `pose`.
+pub fn compute_all_terms(
+    model: &Panda,
+    data: &mut Data,
+    q: &Vector7,
+    dq: &Vector7,
+) -> Result<(), PandaError> {
+    compute_dynamics_terms(model, data, q, dq)?;
+    tcp_pose(data);
+    Ok(())
+}
+
+/// [`compute_all_terms`] without the TCP's orientation outputs, for a simulation or control
+/// step that does not read them (each costs three `atan2` and a quaternion): fills the
+/// placements, `tcp_rotation`, `tcp_position`, `jacobian`, `twist`, `jdot_qdot`, `mass`,
+/// `coriolis` and `gravity`, with the same values as [`compute_all_terms`] bit for bit, and
+/// leaves `tcp` and `pose` as they were ([`crate::pose_from_rotation_translation`] gives the
+/// pose from `tcp_rotation` and `tcp_position`).
 ///
 /// `J' q'` is the classical acceleration of the TCP for `q'' = 0` from the same RNEA pass:
 /// with the spatial acceleration `(w', a_O)` of link 7, `J' q' = [a_O + w' x p + w x v_p; w']`.
-pub fn compute_all_terms(
+pub fn compute_dynamics_terms(
     model: &Panda,
     data: &mut Data,
     q: &Vector7,
@@ -100,9 +118,9 @@ pub fn compute_all_terms(
     check_finite("q", q)?;
     check_finite("dq", dq)?;
     dynamics_terms(model, data, q, dq);
-    tcp_terms(model, data);
+    tcp_frame(model, data);
     fill_jacobian(data);
-    let p = data.tcp.translation.vector;
+    let p = data.tcp_position;
     let v = data.velocities[6];
     let a = data.accelerations[6];
     let v_p = v.linear_at(&p);

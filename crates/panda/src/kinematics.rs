@@ -32,12 +32,17 @@ pub(crate) fn placements(model: &Panda, data: &mut Data, q: &Vector7) {
     data.positions[7] = p_f;
 }
 
-/// TCP transform and pose vector from the flange placement (requires [`placements`]).
-pub(crate) fn tcp_terms(model: &Panda, data: &mut Data) {
+/// TCP orientation matrix and position from the flange placement (requires [`placements`]).
+pub(crate) fn tcp_frame(model: &Panda, data: &mut Data) {
     let (r_f, p_f) = (data.rotations[7], data.positions[7]);
-    let r_tcp = r_f * model.tcp.rotation.to_rotation_matrix().into_inner();
-    let p_tcp = p_f + r_f * model.tcp.translation.vector;
-    data.tcp_rotation = r_tcp;
+    data.tcp_rotation = r_f * model.tcp_rotation;
+    data.tcp_position = p_f + r_f * model.tcp().translation.vector;
+}
+
+/// The TCP transform `tcp` and the pose vector `pose` from [`tcp_frame`]'s matrix and
+/// position.
+pub(crate) fn tcp_pose(data: &mut Data) {
+    let (r_tcp, p_tcp) = (data.tcp_rotation, data.tcp_position);
     data.tcp = Isometry3::from_parts(
         Translation3::from(p_tcp),
         UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r_tcp)),
@@ -65,7 +70,7 @@ pub(crate) fn body_terms(model: &Panda, data: &mut Data) {
 /// Geometric Jacobian at the TCP from the joint placements: column `i` is
 /// `[z_i x (p_tcp - p_i); z_i]` (Siciliano et al. 2009, eq. 3.30).
 pub(crate) fn fill_jacobian(data: &mut Data) {
-    let p_tcp = data.tcp.translation.vector;
+    let p_tcp = data.tcp_position;
     for i in 0..7 {
         let z = data.rotations[i].column(2).into_owned();
         let lin = z.cross(&(p_tcp - data.positions[i]));
@@ -76,11 +81,12 @@ pub(crate) fn fill_jacobian(data: &mut Data) {
 }
 
 /// Forward kinematics: fills `data.rotations`, `data.positions` (frames 1..7 and flange),
-/// `data.tcp`, `data.tcp_rotation` and `data.pose`.
+/// `data.tcp`, `data.tcp_rotation`, `data.tcp_position` and `data.pose`.
 pub fn forward_kinematics(model: &Panda, data: &mut Data, q: &Vector7) -> Result<(), PandaError> {
     check_finite("q", q)?;
     placements(model, data, q);
-    tcp_terms(model, data);
+    tcp_frame(model, data);
+    tcp_pose(data);
     Ok(())
 }
 

@@ -58,7 +58,8 @@ pub use cartesian::{
 };
 pub use data::Data;
 pub use dynamics::{
-    compute_all_terms, coriolis_matrix, crba, forward_dynamics, gravity_torques, rnea,
+    compute_all_terms, compute_dynamics_terms, coriolis_matrix, crba, forward_dynamics,
+    gravity_torques, rnea,
 };
 pub use error::PandaError;
 pub use friction::{friction, friction_derivative};
@@ -67,5 +68,6 @@ pub use kinematics::{
     forward_kinematics, isometry_from_pose, jacobian, pose_from_isometry,
     pose_from_rotation_translation,
 };
+pub use linalg::{LltFactor, MassFactor};
 pub use model::{DhRow, Friction, Limits, Link, Load, Panda, inertia_from_array};
 pub use params::READY_POSE;

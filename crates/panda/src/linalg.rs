@@ -1,7 +1,7 @@
 //! A small fixed-size Cholesky factorisation (`A = L L^T`), unrolled by the compiler for the
 //! 6x6 and 7x7 matrices of this crate (nalgebra's generic one is several times slower here).
 
-use nalgebra::SMatrix;
+use nalgebra::{SMatrix, SVector};
 
 /// Lower-triangular Cholesky factor of a symmetric positive definite `N x N` matrix.
 #[derive(Clone, Copy, Debug)]
@@ -114,5 +114,118 @@ pub(crate) fn forward_substitution<const N: usize, const M: usize>(
             s -= l[(i, k)] * b[(k, c)];
         }
         b[(i, c)] = s / l[(i, i)];
+    }
+}
+
+/// The Cholesky factor `M = L L^T` of a symmetric positive definite matrix in the operation
+/// order of `nalgebra::Cholesky` (left-looking columns divided by the pivot; the backward
+/// substitution subtracts one dot product per row), so it gives nalgebra's factor and
+/// solutions bit for bit at a fraction of its cost for these fixed sizes. It factors the joint
+/// mass matrix of a simulation step ([`MassFactor`]), where results are kept identical to
+/// those computed with nalgebra's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LltFactor<const N: usize> {
+    l: SMatrix<f64, N, N>,
+}
+
+/// [`LltFactor`] of the 7x7 joint-space mass matrix.
+pub type MassFactor = LltFactor<7>;
+
+impl<const N: usize> LltFactor<N> {
+    /// The factor of the identity.
+    pub fn identity() -> Self {
+        LltFactor {
+            l: SMatrix::identity(),
+        }
+    }
+
+    /// Factors `a` (only its lower triangle is read); `None` unless every pivot is positive
+    /// (also for NaN), as `nalgebra::Cholesky::new`.
+    #[inline]
+    pub fn new(a: &SMatrix<f64, N, N>) -> Option<Self> {
+        let mut l = SMatrix::<f64, N, N>::zeros();
+        for j in 0..N {
+            for i in j..N {
+                let mut s = a[(i, j)];
+                for k in 0..j {
+                    s -= l[(j, k)] * l[(i, k)];
+                }
+                l[(i, j)] = s;
+            }
+            let d = l[(j, j)];
+            if d.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+                return None;
+            }
+            let ljj = d.sqrt();
+            l[(j, j)] = ljj;
+            for i in j + 1..N {
+                l[(i, j)] /= ljj;
+            }
+        }
+        Some(LltFactor { l })
+    }
+
+    /// `L` (lower triangular, zeros above the diagonal).
+    #[inline]
+    pub fn l(&self) -> &SMatrix<f64, N, N> {
+        &self.l
+    }
+
+    /// `A^-1 b`: forward substitution with `L`, then backward with `L^T`.
+    #[inline]
+    pub fn solve(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
+        let l = &self.l;
+        let mut x = *b;
+        forward_substitution(l, &mut x, 0);
+        for i in (0..N).rev() {
+            let mut dot = 0.0;
+            for k in i + 1..N {
+                dot += l[(k, i)] * x[k];
+            }
+            x[i] = (x[i] - dot) / l[(i, i)];
+        }
+        x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{SMatrix, SVector};
+
+    /// Reference: `nalgebra::Cholesky`, whose operation order `LltFactor` follows: the same
+    /// factor and the same solution bit for bit on the Panda's mass matrix along a path and
+    /// on random SPD matrices, and the same refusals.
+    #[test]
+    fn llt_factor_is_nalgebra_bit_for_bit() {
+        let model = crate::Panda::gaz2019();
+        let mut data = crate::Data::new(&model);
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for k in 0..200 {
+            let a: SMatrix<f64, 7, 7> = if k % 2 == 0 {
+                let q = crate::Vector7::from_fn(|_, _| 2.0 * next());
+                crate::crba(&model, &mut data, &q).unwrap().clone_owned()
+            } else {
+                let g = SMatrix::<f64, 7, 7>::from_fn(|_, _| next());
+                g * g.transpose() + SMatrix::identity() * 1e-3
+            };
+            let b = SVector::<f64, 7>::from_fn(|_, _| next());
+            let ours = LltFactor::new(&a).unwrap();
+            let theirs = nalgebra::Cholesky::new(a).unwrap();
+            assert_eq!(ours.l(), &theirs.l(), "factor of {a}");
+            assert_eq!(ours.solve(&b), theirs.solve(&b), "solution for {a}");
+        }
+        let mut bad = SMatrix::<f64, 7, 7>::identity();
+        for x in [0.0, -1.0, f64::NAN] {
+            bad[(3, 3)] = x;
+            assert!(LltFactor::new(&bad).is_none());
+            assert!(nalgebra::Cholesky::new(bad).is_none());
+        }
     }
 }

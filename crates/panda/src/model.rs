@@ -208,10 +208,11 @@ impl Limits {
 /// The immutable Panda model (Pinocchio's `Model`): evaluate it with the free functions of this
 /// crate and a [`crate::Data`] workspace.
 ///
-/// The kinematic table, flange, link parameters and load are private (with getters) because the
-/// model caches derived quantities (link 7 with the load merged, the constant parts of the DH
-/// transforms); change them through the `with_*` builders. TCP, friction, limits and gravity are
-/// plain public fields.
+/// The kinematic table, flange, link parameters, load, TCP and friction coefficients are
+/// private (with getters) because the model caches derived quantities (link 7 with the load
+/// merged, the constant parts of the DH transforms, the TCP's rotation matrix, the friction's
+/// value at rest); change them through the `with_*` builders. Limits and gravity are plain
+/// public fields.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Panda {
     dh: [DhRow; 7],
@@ -219,9 +220,9 @@ pub struct Panda {
     links: [Link; 7],
     load: Option<Load>,
     /// Flange -> TCP transform (`F_T_EE`).
-    pub tcp: Isometry3<f64>,
+    tcp: Isometry3<f64>,
     /// Joint friction coefficients (used only by [`crate::friction`]).
-    pub friction: Friction,
+    friction: Friction,
     /// Joint limits (used only by the check helpers; evaluations do not clamp).
     pub limits: Limits,
     /// Gravity acceleration in the base frame \[m/s^2\].
@@ -236,6 +237,11 @@ pub struct Panda {
     /// Frame 7 -> flange, as rotation matrix and translation.
     pub(crate) flange_rotation: Matrix3<f64>,
     pub(crate) flange_translation: Vector3<f64>,
+    /// The rotation of `tcp` as a matrix.
+    pub(crate) tcp_rotation: Matrix3<f64>,
+    /// `1 / (1 + exp(-phi2 phi3))` per joint: the sigmoid at rest that [`crate::friction`]
+    /// subtracts (so `tau_f(0) = 0`), which depends on the coefficients only.
+    pub(crate) friction_sigmoid_at_rest: Vector7,
 }
 
 impl Default for Panda {
@@ -289,6 +295,8 @@ impl Panda {
             joint_offset: [Vector3::zeros(); 7],
             flange_rotation: Matrix3::identity(),
             flange_translation: Vector3::zeros(),
+            tcp_rotation: Matrix3::identity(),
+            friction_sigmoid_at_rest: Vector7::zeros(),
         };
         p.update_cache();
         p
@@ -298,6 +306,13 @@ impl Panda {
     pub fn with_load(mut self, load: Option<Load>, tcp: Isometry3<f64>) -> Panda {
         self.load = load;
         self.tcp = tcp;
+        self.update_cache();
+        self
+    }
+
+    /// Replaces the joint friction coefficients.
+    pub fn with_friction(mut self, friction: Friction) -> Panda {
+        self.friction = friction;
         self.update_cache();
         self
     }
@@ -324,6 +339,14 @@ impl Panda {
     /// Frame 7 -> flange transform (Trans(0, 0, 0.107) for the Panda).
     pub fn flange(&self) -> &Isometry3<f64> {
         &self.flange
+    }
+    /// Flange -> TCP transform (`F_T_EE`).
+    pub fn tcp(&self) -> &Isometry3<f64> {
+        &self.tcp
+    }
+    /// Joint friction coefficients (Gaz et al. 2019).
+    pub fn friction(&self) -> &Friction {
+        &self.friction
     }
     /// Arm link parameters as identified (without the load).
     pub fn links(&self) -> &[Link; 7] {
@@ -358,7 +381,11 @@ impl Panda {
             };
             self.bodies[6] = self.links[6].merged(&in_flange.transformed(&self.flange));
         }
+        let f = &self.friction;
+        self.friction_sigmoid_at_rest =
+            Vector7::from_fn(|j, _| crate::friction::sigmoid(f.phi2[j] * f.phi3[j]));
         self.flange_rotation = self.flange.rotation.to_rotation_matrix().into_inner();
         self.flange_translation = self.flange.translation.vector;
+        self.tcp_rotation = self.tcp.rotation.to_rotation_matrix().into_inner();
     }
 }

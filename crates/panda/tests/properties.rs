@@ -235,7 +235,7 @@ proptest! {
         let df = friction_derivative(&m, &dq);
         for j in 0..7 {
             prop_assert!(dq[j] * f[j] >= 0.0);
-            prop_assert!(f[j].abs() < m.friction.phi1[j]);
+            prop_assert!(f[j].abs() < m.friction().phi1[j]);
             prop_assert!((fd[j] - df[j]).abs() < 1e-6);
         }
     }

@@ -33,7 +33,7 @@ fn step(c: &mut Criterion) {
         q: Vector7::from(panda::READY_POSE),
         dq: Vector7::repeat(0.1),
     };
-    let mut factor = nalgebra::Cholesky::new(panda::Matrix7::identity()).unwrap();
+    let mut factor = panda::MassFactor::identity();
     group.bench_function("arm_terms", |b| {
         b.iter(|| {
             arm_terms(

@@ -7,8 +7,8 @@
 //! evaluations, 8.5e-6 rad). The stiffest mode, the wrist's friction (M_77 / tau_f'(0)
 //! about 5 ms), has h lambda ~ 0.2 at h = 1 ms, well inside the method's stability region.
 
-use nalgebra::{Cholesky, SVector, U7};
-use panda::{Data, Panda, PandaError, Vector6, Vector7, compute_all_terms};
+use nalgebra::SVector;
+use panda::{Data, MassFactor, Panda, PandaError, Vector6, Vector7, compute_dynamics_terms};
 use serde::{Deserialize, Serialize};
 
 /// Joint positions and velocities of the arm.
@@ -19,18 +19,18 @@ pub struct ArmState {
 }
 
 /// The terms of the arm's equation of motion at (q, q') (`data` then holds M, C q', g, J and
-/// the TCP's pose and twist), and into `mass` the Cholesky factor of M, which
+/// the TCP's position, orientation matrix and twist: [`compute_dynamics_terms`]), and into `mass` the Cholesky factor of M, which
 /// [`arm_acceleration`] and the dynamically consistent Cartesian inertia share (written in
 /// place: the factor is 400 bytes, and moving it per evaluation showed in the step's cost).
 pub fn arm_terms(
     model: &Panda,
     data: &mut Data,
-    mass: &mut Cholesky<f64, U7>,
+    mass: &mut MassFactor,
     q: &Vector7,
     dq: &Vector7,
 ) -> Result<(), PandaError> {
-    compute_all_terms(model, data, q, dq)?;
-    *mass = Cholesky::new(data.mass).ok_or(PandaError::SingularMassMatrix)?;
+    compute_dynamics_terms(model, data, q, dq)?;
+    *mass = MassFactor::new(&data.mass).ok_or(PandaError::SingularMassMatrix)?;
     Ok(())
 }
 
@@ -40,7 +40,7 @@ pub fn arm_terms(
 pub fn arm_acceleration(
     model: &Panda,
     data: &Data,
-    mass: &Cholesky<f64, U7>,
+    mass: &MassFactor,
     dq: &Vector7,
     tau: &Vector7,
     f_env: &Vector6<f64>,

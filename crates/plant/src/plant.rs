@@ -1,8 +1,8 @@
 //! [`Plant`]: the cell's state, advanced one communication step at a time.
 
 use contact::{Contact, ForceSensor, Surface};
-use nalgebra::{Cholesky, U7, Vector1};
-use panda::{Data, Panda, Vector3, Vector6, Vector7};
+use nalgebra::Vector1;
+use panda::{Data, MassFactor, Panda, Vector3, Vector6, Vector7};
 use serde::{Deserialize, Serialize};
 
 use crate::{
@@ -70,7 +70,7 @@ pub struct Plant {
     surface: Surface,
     state: PlantState,
     /// The Cholesky factor of `data.mass`.
-    mass_factor: Cholesky<f64, U7>,
+    mass_factor: MassFactor,
     /// `data` and `mass_factor` hold the arm's terms at the current state (set by the output
     /// evaluation, reused by the next step's first stage).
     terms_current: bool,
@@ -118,8 +118,8 @@ impl Plant {
         };
         let (origin, gravity) = match params.robot_mode {
             PlantMode::Panda => {
-                panda::compute_all_terms(&model, &mut data, &arm.q, &arm.dq)?;
-                (data.tcp.translation.vector, data.gravity)
+                panda::compute_dynamics_terms(&model, &mut data, &arm.q, &arm.dq)?;
+                (data.tcp_position, data.gravity)
             }
             PlantMode::PointMass => (Vector3::zeros(), Vector7::zeros()),
         };
@@ -146,7 +146,7 @@ impl Plant {
             gravity_held: gravity,
         };
         let mut plant = Plant {
-            mass_factor: Cholesky::new(panda::Matrix7::identity()).expect("I is SPD"),
+            mass_factor: MassFactor::identity(),
             terms_current: false,
             params,
             model,
@@ -302,9 +302,11 @@ impl Plant {
                 let (data, factor) = (&mut self.data, &mut self.mass_factor);
                 arm_terms(&self.model, data, factor, &arm.q, &arm.dq)?;
                 self.terms_current = true;
-                let mx = panda::dynamically_consistent_diagonal(&data.jacobian, factor.l_dirty())?;
+                let mx = panda::dynamically_consistent_diagonal(&data.jacobian, factor.l())?;
                 let contact = tcp_contact(&self.surface, t, &self.data);
-                (arm.q, arm.dq, self.data.pose, self.data.twist, mx, contact)
+                let d = &self.data;
+                let x = panda::pose_from_rotation_translation(&d.tcp_rotation, &d.tcp_position);
+                (arm.q, arm.dq, x, d.twist, mx, contact)
             }
             PlantMode::PointMass => {
                 let (z, vz) = (self.state.z, self.state.vz);
@@ -419,7 +421,7 @@ fn check_bounds(
 
 /// The contact at the TCP whose kinematics `data` holds.
 fn tcp_contact(surface: &Surface, t: f64, data: &Data) -> Contact {
-    let p = data.tcp.translation.vector;
+    let p = data.tcp_position;
     let v = data.twist.fixed_rows::<3>(0).into_owned();
     surface.contact(t, &p, &v)
 }

@@ -223,50 +223,52 @@ fn inputs(t: &mut Table<HybridController>) {
 
 fn outputs(t: &mut Table<HybridController>) {
     type C = HybridController;
-    t.reals(101, "tau", 7, |m: &mut C, i| &mut m.outputs.tau[i])
+    t.reals_slice(101, "tau", 7, |m: &mut C| m.outputs.tau.as_mut_slice())
         .output()
         .unit(&N_M)
         .desc("joint torque command, eq. 3 (robot.mode = panda; 0 in cartesian mode)");
-    t.reals(111, "F_ctrl", 6, |m: &mut C, i| &mut m.outputs.f_ctrl[i])
-        .output()
-        .units(&WRENCH)
-        .desc("Cartesian control wrench F_CTRL (F_IMP or F_ADM per DoF)");
+    t.reals_slice(111, "F_ctrl", 6, |m: &mut C| {
+        m.outputs.f_ctrl.as_mut_slice()
+    })
+    .output()
+    .units(&WRENCH)
+    .desc("Cartesian control wrench F_CTRL (F_IMP or F_ADM per DoF)");
     t.booleans(121, "adm", 6, |m: &mut C, i| &mut m.outputs.adm[i])
         .output()
         .desc("DoF i is in its admittance phase");
-    t.reals(131, "n", 6, |m: &mut C, i| &mut m.outputs.n[i])
+    t.reals_slice(131, "n", 6, |m: &mut C| m.outputs.n.as_mut_slice())
         .output()
         .unit(&ONE)
         .desc("duty cycle in force (impedance share of the switching period)");
-    t.reals(141, "delta", 6, |m: &mut C, i| &mut m.outputs.delta[i])
+    t.reals_slice(141, "delta", 6, |m: &mut C| m.outputs.delta.as_mut_slice())
         .output()
         .unit(&S)
         .desc("switching period in force");
-    t.reals(151, "x", 6, |m: &mut C, i| &mut m.outputs.x[i])
+    t.reals_slice(151, "x", 6, |m: &mut C| m.outputs.x.as_mut_slice())
         .output()
         .units(&POSE)
         .desc("measured pose the controller used");
-    t.reals(161, "x_d", 6, |m: &mut C, i| &mut m.outputs.x_d[i])
+    t.reals_slice(161, "x_d", 6, |m: &mut C| m.outputs.x_d.as_mut_slice())
         .output()
         .units(&POSE)
         .desc("admittance reference x0 + e_d");
-    t.reals(171, "x_ref", 6, |m: &mut C, i| &mut m.outputs.x_ref[i])
+    t.reals_slice(171, "x_ref", 6, |m: &mut C| m.outputs.x_ref.as_mut_slice())
         .output()
         .units(&POSE)
         .desc("ideal impedance reference: eq. 1 driven by F_ext (eq. 20)");
-    t.reals(181, "p", 6, |m: &mut C, i| &mut m.outputs.p[i])
+    t.reals_slice(181, "p", 6, |m: &mut C| m.outputs.p.as_mut_slice())
         .output()
         .units(&POSE)
         .desc("p = x - x_ref, the performance index of eq. 20");
-    t.reals(191, "Mx", 6, |m: &mut C, i| &mut m.outputs.mx[i])
+    t.reals_slice(191, "Mx", 6, |m: &mut C| m.outputs.mx.as_mut_slice())
         .output()
         .units(&INERTIA)
         .desc("diagonal of the Cartesian inertia in use");
-    t.reals(201, "K_hat", 6, |m: &mut C, i| &mut m.outputs.k_hat[i])
+    t.reals_slice(201, "K_hat", 6, |m: &mut C| m.outputs.k_hat.as_mut_slice())
         .output()
         .units(&STIFFNESS)
         .desc("stiffness the n law used (input or estimate)");
-    t.reals(211, "F_imp", 6, |m: &mut C, i| &mut m.outputs.f_imp[i])
+    t.reals_slice(211, "F_imp", 6, |m: &mut C| m.outputs.f_imp.as_mut_slice())
         .output()
         .units(&WRENCH)
         .desc("impedance wrench of eq. 4 at this tick, whatever the phase");
@@ -275,14 +277,18 @@ fn outputs(t: &mut Table<HybridController>) {
     })
     .output()
     .desc("an impedance-to-admittance switch happened at this tick");
-    t.reals(231, "F_jump", 6, |m: &mut C, i| &mut m.outputs.f_jump[i])
-        .output()
-        .units(&WRENCH)
-        .desc("F_ADM - F_IMP at the last impedance-to-admittance switch");
-    t.reals(241, "dF_jump", 6, |m: &mut C, i| &mut m.outputs.df_jump[i])
-        .output()
-        .units(&WRENCH_RATE)
-        .desc("F_ADM' - F_IMP' at the last impedance-to-admittance switch");
+    t.reals_slice(231, "F_jump", 6, |m: &mut C| {
+        m.outputs.f_jump.as_mut_slice()
+    })
+    .output()
+    .units(&WRENCH)
+    .desc("F_ADM - F_IMP at the last impedance-to-admittance switch");
+    t.reals_slice(241, "dF_jump", 6, |m: &mut C| {
+        m.outputs.df_jump.as_mut_slice()
+    })
+    .output()
+    .units(&WRENCH_RATE)
+    .desc("F_ADM' - F_IMP' at the last impedance-to-admittance switch");
     t.booleans(251, "contact", 6, |m: &mut C, i| &mut m.outputs.contact[i])
         .output()
         .desc("contact detected by the stiffness estimator");

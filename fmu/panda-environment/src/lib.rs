@@ -77,33 +77,33 @@ impl Model for PandaEnvironment {
         .units(&WRENCH)
         .desc("force on the point mass, only F_ctrl[3] acts (robot.mode = point_mass)");
 
-        t.reals(VR_Q, "q", 7, |m: &mut Self, i| &mut m.outputs.q[i])
+        t.reals_slice(VR_Q, "q", 7, |m: &mut Self| m.outputs.q.as_mut_slice())
             .output()
             .unit(&RAD)
             .desc("joint positions");
-        t.reals(VR_DQ, "dq", 7, |m: &mut Self, i| &mut m.outputs.dq[i])
+        t.reals_slice(VR_DQ, "dq", 7, |m: &mut Self| m.outputs.dq.as_mut_slice())
             .output()
             .unit(&RAD_PER_S)
             .desc("joint velocities");
-        t.reals(VR_X, "x", 6, |m: &mut Self, i| &mut m.outputs.x[i])
+        t.reals_slice(VR_X, "x", 6, |m: &mut Self| m.outputs.x.as_mut_slice())
             .output()
             .units(&POSE)
             .desc(
                 "TCP pose [x, y, z, roll, pitch, yaw], base frame, R = Rz(yaw) Ry(pitch) Rx(roll)",
             );
-        t.reals(VR_DX, "dx", 6, |m: &mut Self, i| &mut m.outputs.dx[i])
+        t.reals_slice(VR_DX, "dx", 6, |m: &mut Self| m.outputs.dx.as_mut_slice())
             .output()
             .units(&TWIST)
             .desc("TCP twist [vx, vy, vz, wx, wy, wz], base frame");
-        t.reals(VR_MX, "Mx", 6, |m: &mut Self, i| &mut m.outputs.mx[i])
+        t.reals_slice(VR_MX, "Mx", 6, |m: &mut Self| m.outputs.mx.as_mut_slice())
             .output()
             .units(&INERTIA)
             .desc("diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode");
-        t.reals(VR_F_EXT, "F_ext", 6, |m: &mut Self, i| &mut m.outputs.f_ext[i])
+        t.reals_slice(VR_F_EXT, "F_ext", 6, |m: &mut Self| m.outputs.f_ext.as_mut_slice())
             .output()
             .units(&WRENCH)
             .desc("contact wrench the environment exerts on the robot at the TCP, base frame, as measured by the sensor");
-        t.reals(VR_K_ENV, "K_env", 6, |m: &mut Self, i| &mut m.outputs.k_env[i])
+        t.reals_slice(VR_K_ENV, "K_env", 6, |m: &mut Self| m.outputs.k_env.as_mut_slice())
             .output()
             .units(&STIFFNESS)
             .desc("true environment stiffness per DoF: the profile along z while in contact, 0 in free space and along the other DoFs");
