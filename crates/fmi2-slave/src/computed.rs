@@ -142,7 +142,10 @@ mod tests {
         assert!(c.all_finite(&mut m));
         m.input = f64::NAN;
         m.p = f64::INFINITY;
-        assert!(c.all_finite(&mut m), "inputs and parameters are not computed");
+        assert!(
+            c.all_finite(&mut m),
+            "inputs and parameters are not computed"
+        );
         for (var, bad) in (1..=6).zip([f64::NAN, f64::INFINITY].into_iter().cycle()) {
             let mut m = fresh();
             let Value::Real { lens, .. } = &t.vars[var].value else {

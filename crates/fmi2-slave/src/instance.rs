@@ -117,6 +117,27 @@ fn panic_message(payload: &(dyn Any + Send)) -> String {
     }
 }
 
+/// How many elements of the [`Table::reals_slice`] vector of variable `i` follow it in the
+/// table (0 for other variables).
+fn slice_rest<M>(table: &Table<M>, i: usize) -> u32 {
+    let same = |a: &Variable<M>, b: &Variable<M>| match (&a.value, &b.value) {
+        (Value::Real { slice: Some(x), .. }, Value::Real { slice: Some(y), .. }) => {
+            std::sync::Arc::ptr_eq(x, y)
+        }
+        _ => false,
+    };
+    let v = &table.vars[i];
+    table.vars[i + 1..]
+        .iter()
+        .enumerate()
+        .take_while(|(d, w)| {
+            same(v, w)
+                && w.index == v.index + d + 1
+                && w.value_reference == v.value_reference + *d as u32 + 1
+        })
+        .count() as u32
+}
+
 /// One FMI 2.0 Co-Simulation instance of the model `M` (see the module documentation).
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
@@ -124,9 +145,11 @@ pub struct Instance<M: Model> {
     pub(crate) logger: Logger,
     pub(crate) guid: String,
     pub(crate) table: Table<M>,
-    /// `by_vr[vr]` = (index into `table.vars`, or `u32::MAX`; the variable's type): the
-    /// per-value type check of get/set reads this compact array, not the variable.
-    by_vr: Vec<(u32, Type)>,
+    /// `by_vr[vr]` = (index into `table.vars`, or `u32::MAX`; the variable's type; how many
+    /// elements of its [`Table::reals_slice`] vector follow it, at value references
+    /// `vr + 1..`): the per-value type check of get/set reads this compact array, not the
+    /// variable, and a run of a vector's elements is read or written with one lens call.
+    by_vr: Vec<(u32, Type, u32)>,
     pub(crate) model: M,
     /// The Real variables the model computes (outputs, locals, calculated parameters): the
     /// shared non-finite check after `exit_initialization` and every `do_step` reads them.
@@ -220,9 +243,9 @@ impl<M: Model> Instance<M> {
         for (i, v) in table.vars.iter().enumerate() {
             let vr = v.value_reference as usize;
             if by_vr.len() <= vr {
-                by_vr.resize(vr + 1, (u32::MAX, Type::Real));
+                by_vr.resize(vr + 1, (u32::MAX, Type::Real, 0));
             }
-            by_vr[vr] = (i as u32, v.ty());
+            by_vr[vr] = (i as u32, v.ty(), slice_rest(&table, i));
         }
         let computed = Computed::of(&table);
         let mut model = M::new();
@@ -387,7 +410,7 @@ impl<M: Model> Instance<M> {
     #[inline]
     fn var(&self, function: &str, vr: u32, types: &[Type]) -> Result<usize, String> {
         match self.by_vr.get(vr as usize) {
-            Some(&(i, ty)) if i != u32::MAX && types.contains(&ty) => Ok(i as usize),
+            Some(&(i, ty, _)) if i != u32::MAX && types.contains(&ty) => Ok(i as usize),
             _ => Err(self.var_error(function, vr)),
         }
     }
@@ -684,20 +707,44 @@ impl<M: Model> Instance<M> {
         let fname = self.fname(Function::GetReal);
         Self::same_length(fname, vrs.len(), out.len())?;
         self.refresh_outputs(fname)?;
-        let mut non_finite = false;
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            let i = self.var(fname, *vr, &[Type::Real])?;
+        let mut k = 0;
+        while k < vrs.len() {
+            let i = self.var(fname, vrs[k], &[Type::Real])?;
+            let n = self.run(vrs, k);
             let v = &self.table.vars[i];
-            if let Value::Real { lens, .. } = &v.value {
-                *o = *lens(&mut self.model, v.index);
-                // Branch-free; one test after the loop.
-                non_finite |= !o.is_finite();
+            if let Value::Real { lens, slice, .. } = &v.value {
+                // The next n - 1 value references are the vector's next elements.
+                let read = slice.as_ref().is_some_and(|slice| {
+                    let from = slice(&mut self.model).get(v.index..v.index + n);
+                    from.map(|from| out[k..k + n].copy_from_slice(from))
+                        .is_some()
+                });
+                if !read {
+                    for (d, o) in out[k..k + n].iter_mut().enumerate() {
+                        *o = *lens(&mut self.model, v.index + d);
+                    }
+                }
             }
+            k += n;
         }
-        if non_finite {
+        // Branch-free; one test after the loop.
+        if !out.iter().fold(true, |ok, x| ok & x.is_finite()) {
             return Err(self.non_finite_read(vrs, out));
         }
         Ok(Status::Ok)
+    }
+
+    /// How many of `vrs[k..]` (at least 1) are consecutive elements of the vector of
+    /// `vrs[k]` (a [`Table::reals_slice`] vector: its elements have consecutive value
+    /// references), so that one lens call reads or writes them all.
+    #[inline]
+    fn run(&self, vrs: &[u32], k: usize) -> usize {
+        let rest = self.by_vr.get(vrs[k] as usize).map_or(0, |e| e.2) as usize;
+        let mut n = 1;
+        while n <= rest && k + n < vrs.len() && vrs[k + n] == vrs[k] + n as u32 {
+            n += 1;
+        }
+        n
     }
 
     #[inline]
@@ -754,39 +801,75 @@ impl<M: Model> Instance<M> {
     fn set_real_body(&mut self, vrs: &[u32], values: &[f64]) -> Result<Status, String> {
         let fname = self.fname(Function::SetReal);
         Self::same_length(fname, vrs.len(), values.len())?;
-        for (vr, &x) in vrs.iter().zip(values) {
-            let i = self.var(fname, *vr, &[Type::Real])?;
+        let mut k = 0;
+        while k < vrs.len() {
+            let i = self.var(fname, vrs[k], &[Type::Real])?;
+            // The elements of one vector share causality, variability and bounds.
+            let n = self.run(vrs, k);
             let v = &self.table.vars[i];
             self.check_settable(fname, v)?;
-            if let Value::Real { lens, min, max, .. } = &v.value {
-                if !x.is_finite() {
-                    return Err(format!(
-                        "{fname}: `{}` = {} rejected: not a finite number",
-                        v.name,
-                        Num(x)
-                    ));
+            let xs = &values[k..k + n];
+            if let Value::Real {
+                lens,
+                slice,
+                min,
+                max,
+                ..
+            } = &v.value
+            {
+                let ok = |x: &f64| {
+                    x.is_finite() && min.is_none_or(|m| *x >= m) && max.is_none_or(|m| *x <= m)
+                };
+                if !xs.iter().fold(true, |all, x| all & ok(x)) {
+                    let d = xs.iter().position(|x| !ok(x)).unwrap_or(0);
+                    return Err(self.rejected_real(fname, i + d, xs[d]));
                 }
-                if let Some(min) = min.filter(|m| x < *m) {
-                    return Err(format!(
-                        "{fname}: `{}` = {} rejected: below its minimum {}",
-                        v.name,
-                        Num(x),
-                        Num(min)
-                    ));
+                let written = slice.as_ref().is_some_and(|slice| {
+                    let to = slice(&mut self.model).get_mut(v.index..v.index + n);
+                    to.map(|to| to.copy_from_slice(xs)).is_some()
+                });
+                if !written {
+                    for (d, &x) in xs.iter().enumerate() {
+                        *lens(&mut self.model, v.index + d) = x;
+                    }
                 }
-                if let Some(max) = max.filter(|m| x > *m) {
-                    return Err(format!(
-                        "{fname}: `{}` = {} rejected: above its maximum {}",
-                        v.name,
-                        Num(x),
-                        Num(max)
-                    ));
-                }
-                *lens(&mut self.model, v.index) = x;
             }
             self.after_set(i);
+            k += n;
         }
         Ok(Status::Ok)
+    }
+
+    /// Why `fmi2SetReal` refused `x` for the Real variable `i`: not finite, or out of its
+    /// bounds.
+    #[cold]
+    fn rejected_real(&self, fname: &str, i: usize, x: f64) -> String {
+        let v = &self.table.vars[i];
+        let (min, max) = match &v.value {
+            Value::Real { min, max, .. } => (*min, *max),
+            _ => (None, None),
+        };
+        if !x.is_finite() {
+            format!(
+                "{fname}: `{}` = {} rejected: not a finite number",
+                v.name,
+                Num(x)
+            )
+        } else if let Some(min) = min.filter(|m| x < *m) {
+            format!(
+                "{fname}: `{}` = {} rejected: below its minimum {}",
+                v.name,
+                Num(x),
+                Num(min)
+            )
+        } else {
+            format!(
+                "{fname}: `{}` = {} rejected: above its maximum {}",
+                v.name,
+                Num(x),
+                Num(max.unwrap_or(f64::INFINITY))
+            )
+        }
     }
 
     #[inline]

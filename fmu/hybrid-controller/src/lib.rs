@@ -179,43 +179,43 @@ impl HybridController {
 
 fn inputs(t: &mut Table<HybridController>) {
     type C = HybridController;
-    t.reals(1, "q", 7, |m: &mut C, i| &mut m.inputs.q[i])
+    t.reals_slice(1, "q", 7, |m: &mut C| m.inputs.q.as_mut_slice())
         .input()
         .unit(&RAD)
         .desc("joint positions (robot.mode = panda)");
-    t.reals(11, "dq", 7, |m: &mut C, i| &mut m.inputs.dq[i])
+    t.reals_slice(11, "dq", 7, |m: &mut C| m.inputs.dq.as_mut_slice())
         .input()
         .unit(&RAD_PER_S)
         .desc("joint velocities (robot.mode = panda)");
-    t.reals(21, "F_ext", 6, |m: &mut C, i| &mut m.inputs.f_ext[i])
+    t.reals_slice(21, "F_ext", 6, |m: &mut C| m.inputs.f_ext.as_mut_slice())
         .input()
         .units(&WRENCH)
         .desc("measured wrench the environment exerts on the robot at the TCP, base frame");
-    t.reals(31, "x0", 6, |m: &mut C, i| &mut m.inputs.x0[i])
+    t.reals_slice(31, "x0", 6, |m: &mut C| m.inputs.x0.as_mut_slice())
         .input()
         .units(&POSE)
         .desc("setpoint pose [x, y, z, roll, pitch, yaw], R = Rz(yaw) Ry(pitch) Rx(roll)");
-    t.reals(41, "dx0", 6, |m: &mut C, i| &mut m.inputs.dx0[i])
+    t.reals_slice(41, "dx0", 6, |m: &mut C| m.inputs.dx0.as_mut_slice())
         .input()
         .units(&TWIST)
         .desc("setpoint twist [v; w]");
-    t.reals(51, "ddx0", 6, |m: &mut C, i| &mut m.inputs.ddx0[i])
+    t.reals_slice(51, "ddx0", 6, |m: &mut C| m.inputs.ddx0.as_mut_slice())
         .input()
         .units(&ACCEL)
         .desc("setpoint acceleration");
-    t.reals(61, "K_env", 6, |m: &mut C, i| &mut m.inputs.k_env[i])
+    t.reals_slice(61, "K_env", 6, |m: &mut C| m.inputs.k_env.as_mut_slice())
         .input()
         .units(&STIFFNESS)
         .desc("environment stiffness per DoF, used when n.stiffness = input");
-    t.reals(71, "x_in", 6, |m: &mut C, i| &mut m.inputs.x_in[i])
+    t.reals_slice(71, "x_in", 6, |m: &mut C| m.inputs.x_in.as_mut_slice())
         .input()
         .units(&POSE)
         .desc("measured pose (robot.mode = cartesian)");
-    t.reals(81, "dx_in", 6, |m: &mut C, i| &mut m.inputs.dx_in[i])
+    t.reals_slice(81, "dx_in", 6, |m: &mut C| m.inputs.dx_in.as_mut_slice())
         .input()
         .units(&TWIST)
         .desc("measured twist (robot.mode = cartesian)");
-    t.reals(91, "Mx_in", 6, |m: &mut C, i| &mut m.inputs.mx_in[i])
+    t.reals_slice(91, "Mx_in", 6, |m: &mut C| m.inputs.mx_in.as_mut_slice())
         .input()
         .units(&INERTIA)
         .desc("diagonal of the Cartesian inertia, > 0 (robot.mode = cartesian)");

@@ -64,14 +64,14 @@ impl Model for PandaEnvironment {
         use units::six_dof::*;
         use units::*;
         let mut t = Table::new();
-        t.reals(VR_TAU, "tau", 7, |m: &mut Self, i| &mut m.inputs.tau[i])
+        t.reals_slice(VR_TAU, "tau", 7, |m: &mut Self| m.inputs.tau.as_mut_slice())
             .input()
             .unit(&N_M)
             .desc(
                 "joint torque command (robot.mode = panda); the plant adds g(q) when add_gravity",
             );
-        t.reals(VR_F_CTRL, "F_ctrl", 6, |m: &mut Self, i| {
-            &mut m.inputs.f_ctrl[i]
+        t.reals_slice(VR_F_CTRL, "F_ctrl", 6, |m: &mut Self| {
+            m.inputs.f_ctrl.as_mut_slice()
         })
         .input()
         .units(&WRENCH)
