@@ -16,14 +16,13 @@ $HYBRID_TARGET_DIR/fmu/*.fmu (built by `cargo xtask fmu`); a missing one fails t
 """
 
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
 
 from conftest import cosim_binary, fixed_step_slave, fmu_path, root_dir, target_dir
-from container import build_container
+from container import closed_loop_container
 from fmpy_master import closed_loop, load_run
 
 TOL = 1e-12
@@ -146,30 +145,7 @@ def test_fmu_toolbox_container_reproduces_the_closed_loop(paper_run, tmp_path):
     The toolbox warns that it cuts the plant -> controller -> plant loop at initialization;
     cosim exchanges nothing before t0 either: the results agree from row 0."""
     run, results = paper_run
-    files = {spec["name"]: Path(spec["fmu"]).name for spec in run["instances"]}
-    mds = {spec["name"]: read_model_description(spec["fmu"]) for spec in run["instances"]}
-    rules = []
-    for spec in run["instances"]:
-        for var, value in spec["start_values"].items():
-            text = ("true" if value else "false") if isinstance(value, bool) else repr(value)
-            rules.append(("START", files[spec["name"]], var, text, ""))
-    for a, b in run["connections"]:
-        (ia, va), (ib, vb) = a.split(".", 1), b.split(".", 1)
-        rules.append(("LINK", files[ia], va, files[ib], vb))
-    for source in run["sources"]:
-        inst, var = source.split(".", 1)
-        rules.append(("INPUT", "", source, files[inst], var))
-    outputs = []
-    for column in results.dtype.names[1:]:
-        inst, var = column.split(".", 1)
-        if next(v for v in mds[inst].modelVariables if v.name == var).causality == "output":
-            rules.append(("OUTPUT", files[inst], var, "", column))
-            outputs.append(column)
-    driven = {b for _, b in run["connections"]} | set(run["sources"])
-    undriven = [f"{files[name]}/{v.name}" for name, md in mds.items() for v in md.modelVariables
-                if v.causality == "input" and f"{name}.{v.name}" not in driven]
-    container = build_container(tmp_path / "container", [spec["fmu"] for spec in run["instances"]], rules,
-                                run["step"], name="paper", undriven=undriven)
+    container, outputs = closed_loop_container(tmp_path / "container", run, results.dtype.names[1:])
 
     t = run["start"] + np.arange(len(results)) * run["step"]
     table = np.zeros(len(t), dtype=[("time", np.float64)] + [(s, np.float64) for s in run["sources"]])

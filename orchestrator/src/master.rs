@@ -13,8 +13,10 @@
 //! outputs. An fmi2Discard with fmi2Terminated = true (section 4.2.3) ends the run early and
 //! normally ([`Ended`]).
 //!
-//! One batched fmi2Get*/fmi2Set* call per instance and type per communication point, into
-//! buffers allocated once: the loop allocates nothing.
+//! One batched fmi2Get*/fmi2Set* call per instance, direction and type per communication
+//! point (value references precomputed once, in the plan), into buffers allocated once; one
+//! link step per instance copies its inputs from the outputs and the source values
+//! ([`LinksInto`], precomputed from the plan's links): the loop allocates nothing.
 
 use std::time::Instant;
 
@@ -145,6 +147,21 @@ fn runs(slots: impl IntoIterator<Item = (Side, Slot)>) -> Vec<Run> {
     out
 }
 
+/// What a simulation measures of itself (`cosim bench`), besides its loop time.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Profiling {
+    /// Nothing: no clock read in the loop.
+    #[default]
+    Off,
+    /// The time of each instance's fmi2DoStep: one clock read before the first step of a
+    /// communication step and one after each step (n + 1 per communication step).
+    Steps,
+    /// [`Profiling::Steps`], and the time of each instance's batched fmi2Get*/fmi2Set* calls
+    /// in the exchange: two more clock reads around each instance's read and write (4 n more
+    /// per communication step), which this run's loop time includes.
+    Exchange,
+}
+
 /// What a completed (or failed) simulation leaves.
 pub struct Outcome {
     /// Rows written to the results.
@@ -157,6 +174,9 @@ pub struct Outcome {
     pub loop_seconds: f64,
     /// With profiling: seconds spent in each instance's fmi2DoStep.
     pub step_seconds: Vec<f64>,
+    /// With [`Profiling::Exchange`]: seconds spent in each instance's fmi2Get*/fmi2Set* calls
+    /// of the loop (the FMU answering the master's exchange); zeros otherwise.
+    pub exchange_seconds: Vec<f64>,
     /// The run ended before `stop` because an FMU asked it to.
     pub ended: Option<Ended>,
 }
@@ -193,6 +213,63 @@ fn fail(plan: &Plan, instance: usize, call: &str, t: f64, f: Failure) -> anyhow:
     anyhow!("instance `{name}`: {call} returned {f} at t = {t}\nFMU log of `{name}`:\n{log}")
 }
 
+/// The copies of one link step into an instance's inputs, precomputed once from the plan's
+/// links and sources (each input has one driver, `plan::connections`): Real outputs copied
+/// as such, the other kinds through f64 (exact for i32 and 0/1), then the source values.
+#[derive(Default)]
+struct LinksInto {
+    /// (from instance, from index, to index) of the Real links.
+    real: Vec<(usize, usize, usize)>,
+    /// The Integer and Boolean links: (from slot, to kind, to index).
+    other: Vec<(Slot, Kind, usize)>,
+    /// (source, value of the source, to kind, to index).
+    sources: Vec<(usize, usize, Kind, usize)>,
+}
+
+impl LinksInto {
+    /// By instance, the copies into it.
+    fn of(plan: &Plan) -> Vec<LinksInto> {
+        let mut into: Vec<LinksInto> = (0..plan.instances.len())
+            .map(|_| LinksInto::default())
+            .collect();
+        for l in &plan.links {
+            let to = &mut into[l.to.instance];
+            match (l.from.kind, l.to.kind) {
+                (Kind::Real, Kind::Real) => {
+                    to.real.push((l.from.instance, l.from.index, l.to.index))
+                }
+                (_, kind) => to.other.push((l.from, kind, l.to.index)),
+            }
+        }
+        for (s, src) in plan.sources.iter().enumerate() {
+            for (j, slot) in src.targets.iter().enumerate() {
+                into[slot.instance]
+                    .sources
+                    .push((s, j, slot.kind, slot.index));
+            }
+        }
+        into
+    }
+}
+
+/// The profiling clock, one read per boundary: [`Laps::lap`] adds the time since the
+/// previous boundary to a bucket. Without a start ([`Profiling::Off`]) it never reads the
+/// clock.
+#[derive(Default)]
+struct Laps {
+    last: Option<Instant>,
+}
+
+impl Laps {
+    fn lap(&mut self, bucket: &mut f64) {
+        if let Some(c) = &mut self.last {
+            let now = Instant::now();
+            *bucket += (now - *c).as_secs_f64();
+            *c = now;
+        }
+    }
+}
+
 struct Runtime<'a> {
     plan: &'a Plan,
     reads: Vec<Buffers>,
@@ -204,42 +281,41 @@ struct Runtime<'a> {
     /// The recorded columns and the probes as runs.
     columns: Vec<Run>,
     probes: Vec<Run>,
-    /// By instance, the indices of the links into it.
-    links_into: Vec<Vec<usize>>,
+    /// By instance, the link step into it.
+    into: Vec<LinksInto>,
+    profiling: Profiling,
+    laps: Laps,
+    /// Profiled seconds by instance: in fmi2DoStep, in the exchange's fmi2Get*/fmi2Set*;
+    /// and the rest of the loop, which [`Outcome::loop_seconds`] gives too.
+    step_seconds: Vec<f64>,
+    exchange_seconds: Vec<f64>,
+    rest_seconds: f64,
 }
 
 impl Runtime<'_> {
     /// The exchange at a communication point t: every output read, every input set
     /// (Jacobi and Gauss-Seidel), or instance by instance ([`Algorithm::SequentialExchange`]).
     fn exchange(&mut self, slaves: &mut [Box<dyn Slave>], t: f64) -> Result<()> {
-        self.read_outputs(slaves, t)?;
-        match &self.plan.algorithm {
-            Algorithm::SequentialExchange { order } => self.exchange_in_order(slaves, order, t),
-            Algorithm::Jacobi | Algorithm::GaussSeidel { .. } => self.set_inputs(slaves, t),
-        }
-    }
-
-    fn read_outputs(&mut self, slaves: &mut [Box<dyn Slave>], t: f64) -> Result<()> {
-        for (i, (s, b)) in slaves.iter_mut().zip(&mut self.reads).enumerate() {
-            b.read(s.as_mut())
-                .map_err(|(call, f)| fail(self.plan, i, call, t, f))?;
-        }
-        Ok(())
-    }
-
-    /// The exchange at t of [`Algorithm::SequentialExchange`]: instance by instance in
-    /// `order`, its inputs from the latest outputs, set, and its outputs read again.
-    fn exchange_in_order(
-        &mut self,
-        slaves: &mut [Box<dyn Slave>],
-        order: &[usize],
-        t: f64,
-    ) -> Result<()> {
-        self.eval_sources(t);
-        for &i in order {
-            self.fill(i);
-            self.write(slaves, i, t)?;
+        for i in 0..slaves.len() {
             self.read(slaves, i, t)?;
+        }
+        self.eval_sources(t);
+        match &self.plan.algorithm {
+            Algorithm::SequentialExchange { order } => {
+                // The exchange at t instance by instance in `order`: its inputs from the
+                // latest outputs, set, and its outputs read again.
+                for &i in order {
+                    self.link(i);
+                    self.write(slaves, i, t)?;
+                    self.read(slaves, i, t)?;
+                }
+            }
+            Algorithm::Jacobi | Algorithm::GaussSeidel { .. } => {
+                for i in 0..slaves.len() {
+                    self.link(i);
+                    self.write(slaves, i, t)?;
+                }
+            }
         }
         Ok(())
     }
@@ -251,69 +327,56 @@ impl Runtime<'_> {
         }
     }
 
-    /// The inputs of instance `i` from the current outputs and source values.
-    fn fill(&mut self, i: usize) {
-        for &k in &self.links_into[i] {
-            let l = &self.plan.links[k];
-            let v = self.reads[l.from.instance].value(l.from.kind, l.from.index);
-            match l.from.kind {
-                Kind::Real => {
-                    self.writes[i].real.values[l.to.index] =
-                        self.reads[l.from.instance].real.values[l.from.index]
-                }
-                kind => self.writes[i].set_value(kind, l.to.index, v),
-            }
+    /// The link step into instance `i`: its inputs from the current outputs and source
+    /// values.
+    fn link(&mut self, i: usize) {
+        let (reads, out, into) = (&self.reads, &self.source_out, &self.into[i]);
+        let w = &mut self.writes[i];
+        for &(from, a, b) in &into.real {
+            w.real.values[b] = reads[from].real.values[a];
         }
-        for (src, out) in self.plan.sources.iter().zip(&self.source_out) {
-            for (slot, v) in src.targets.iter().zip(out.iter()) {
-                if slot.instance == i {
-                    self.writes[i].set_value(slot.kind, slot.index, *v);
-                }
-            }
+        for &(from, kind, b) in &into.other {
+            w.set_value(kind, b, reads[from.instance].value(from.kind, from.index));
+        }
+        for &(s, j, kind, b) in &into.sources {
+            w.set_value(kind, b, out[s][j]);
         }
     }
 
-    fn write(&self, slaves: &mut [Box<dyn Slave>], i: usize, t: f64) -> Result<()> {
-        self.writes[i]
-            .write(slaves[i].as_mut())
-            .map_err(|(call, f)| fail(self.plan, i, call, t, f))
+    /// With [`Profiling::Exchange`], a clock read ending the time of the master's own work
+    /// (`None`) or of instance i's fmi2Get*/fmi2Set* calls (`Some(i)`).
+    fn exchange_lap(&mut self, i: Option<usize>) {
+        if self.profiling == Profiling::Exchange {
+            let bucket = match i {
+                Some(i) => &mut self.exchange_seconds[i],
+                None => &mut self.rest_seconds,
+            };
+            self.laps.lap(bucket);
+        }
+    }
+
+    fn write(&mut self, slaves: &mut [Box<dyn Slave>], i: usize, t: f64) -> Result<()> {
+        self.exchange_lap(None);
+        let r = self.writes[i].write(slaves[i].as_mut());
+        self.exchange_lap(Some(i));
+        r.map_err(|(call, f)| fail(self.plan, i, call, t, f))
     }
 
     fn read(&mut self, slaves: &mut [Box<dyn Slave>], i: usize, t: f64) -> Result<()> {
-        self.reads[i]
-            .read(slaves[i].as_mut())
-            .map_err(|(call, f)| fail(self.plan, i, call, t, f))
+        self.exchange_lap(None);
+        let r = self.reads[i].read(slaves[i].as_mut());
+        self.exchange_lap(Some(i));
+        r.map_err(|(call, f)| fail(self.plan, i, call, t, f))
     }
 
-    fn set_inputs(&mut self, slaves: &mut [Box<dyn Slave>], t: f64) -> Result<()> {
-        for l in &self.plan.links {
-            let v = self.reads[l.from.instance].value(l.from.kind, l.from.index);
-            match l.from.kind {
-                // Integers and booleans are copied as such (the f64 round trip is exact).
-                Kind::Real => {
-                    self.writes[l.to.instance].real.values[l.to.index] =
-                        self.reads[l.from.instance].real.values[l.from.index]
-                }
-                kind => self.writes[l.to.instance].set_value(kind, l.to.index, v),
-            }
-        }
-        for ((src, signal), out) in self
-            .plan
-            .sources
-            .iter()
-            .zip(&self.signals)
-            .zip(&mut self.source_out)
-        {
-            signal.eval(t, out, &mut self.scratch);
-            for (slot, v) in src.targets.iter().zip(out.iter()) {
-                self.writes[slot.instance].set_value(slot.kind, slot.index, *v);
-            }
-        }
-        for (i, (s, b)) in slaves.iter_mut().zip(&self.writes).enumerate() {
-            b.write(s.as_mut())
-                .map_err(|(call, f)| fail(self.plan, i, call, t, f))?;
-        }
-        Ok(())
+    /// fmi2DoStep(t, h) of instance `i`, timed when profiling.
+    fn step(&mut self, slaves: &mut [Box<dyn Slave>], i: usize, t: f64) -> Result<(), Step> {
+        let r = slaves[i].do_step(t, self.plan.step);
+        self.laps.lap(&mut self.step_seconds[i]);
+        r.map_err(|f| {
+            let call = format!("fmi2DoStep(t = {t}, h = {})", self.plan.step);
+            discarded(self.plan, i, slaves[i].as_mut(), &call, t, f)
+        })
     }
 
     /// Fills `out` with the values of `runs` (as many as their lengths add up to).
@@ -350,24 +413,32 @@ impl Runtime<'_> {
         Self::gather(&self.reads, &self.writes, &self.probes, &mut probes[n..]);
         Ok(())
     }
+
+    /// The profiled seconds into `outcome`.
+    fn profile_into(&mut self, outcome: &mut Outcome) {
+        outcome.step_seconds = std::mem::take(&mut self.step_seconds);
+        outcome.exchange_seconds = std::mem::take(&mut self.exchange_seconds);
+    }
 }
 
-/// Initializes the instances and runs the plan, writing rows to `recorder`. With `profile`,
-/// the time spent in each instance's fmi2DoStep is measured (one clock read before the first
-/// and one after each call).
+/// Initializes the instances and runs the plan, writing rows to `recorder`, measuring what
+/// `profiling` asks for (clock reads only in the stepping loop, none with
+/// [`Profiling::Off`]).
 pub fn simulate(
     plan: &Plan,
     slaves: &mut [Box<dyn Slave>],
     recorder: &mut Recorder,
-    profile: bool,
+    profiling: Profiling,
 ) -> std::result::Result<Outcome, Box<Stopped>> {
     let t_init = Instant::now();
+    let n = plan.instances.len();
     let mut outcome = Outcome {
         rows: 0,
         probes: Vec::new(),
         init_seconds: 0.0,
         loop_seconds: 0.0,
-        step_seconds: vec![0.0; plan.instances.len()],
+        step_seconds: vec![0.0; n],
+        exchange_seconds: vec![0.0; n],
         ended: None,
     };
     let mut rt = Runtime {
@@ -392,13 +463,12 @@ pub fn simulate(
         row: vec![0.0; plan.columns.len()],
         columns: runs(plan.columns.iter().map(|c| (c.side, c.slot))),
         probes: runs(plan.probes.iter().map(|(_, slot)| (Side::Read, *slot))),
-        links_into: (0..plan.instances.len())
-            .map(|i| {
-                (0..plan.links.len())
-                    .filter(|&k| plan.links[k].to.instance == i)
-                    .collect()
-            })
-            .collect(),
+        into: LinksInto::of(plan),
+        profiling,
+        laps: Laps::default(),
+        step_seconds: vec![0.0; n],
+        exchange_seconds: vec![0.0; n],
+        rest_seconds: 0.0,
     };
     let dims = plan
         .sources
@@ -431,44 +501,35 @@ pub fn simulate(
     let written_before = recorder.write_seconds();
     let loop_seconds =
         |r: &Recorder| t_loop.elapsed().as_secs_f64() - (r.write_seconds() - written_before);
+    if profiling != Profiling::Off {
+        rt.laps.last = Some(t_loop);
+    }
     let mut next = t0;
     for k in 0..plan.steps {
         let t = next;
         next = plan.next_time(k, t);
         let mut advance = || -> std::result::Result<(), Step> {
             // With profiling, one clock read per step boundary (n + 1 per communication step).
-            let mut clock = profile.then(Instant::now);
-            let mut step = |slaves: &mut [Box<dyn Slave>], i: usize| {
-                let r = slaves[i].do_step(t, plan.step);
-                if let Some(c) = &mut clock {
-                    let now = Instant::now();
-                    outcome.step_seconds[i] += (now - *c).as_secs_f64();
-                    *c = now;
-                }
-                r.map_err(|f| {
-                    let call = format!("fmi2DoStep(t = {t}, h = {})", plan.step);
-                    discarded(plan, i, slaves[i].as_mut(), &call, t, f)
-                })
-            };
+            rt.laps.lap(&mut rt.rest_seconds);
             match &plan.algorithm {
                 Algorithm::GaussSeidel { order } => {
                     rt.eval_sources(t);
                     for &i in order {
-                        rt.fill(i);
+                        rt.link(i);
                         rt.write(slaves, i, t)?;
-                        step(slaves, i)?;
+                        rt.step(slaves, i, t)?;
                         rt.read(slaves, i, next)?;
                     }
                     // The values at t_(k+1) for the row; each instance's inputs are set
                     // right before its next step.
                     rt.eval_sources(next);
                     for i in 0..plan.instances.len() {
-                        rt.fill(i);
+                        rt.link(i);
                     }
                 }
                 Algorithm::Jacobi | Algorithm::SequentialExchange { .. } => {
                     for i in 0..slaves.len() {
-                        step(slaves, i)?;
+                        rt.step(slaves, i, t)?;
                     }
                     rt.exchange(slaves, next)?;
                 }
@@ -484,11 +545,13 @@ pub fn simulate(
             }
             Err(Step::Failed(e)) => {
                 outcome.loop_seconds = loop_seconds(recorder);
+                rt.profile_into(&mut outcome);
                 return Err(stop(e, outcome));
             }
         }
     }
     outcome.loop_seconds = loop_seconds(recorder);
+    rt.profile_into(&mut outcome);
     for (i, s) in slaves.iter_mut().enumerate() {
         if let Err(f) = s.terminate() {
             return Err(stop(fail(plan, i, "fmi2Terminate", plan.stop, f), outcome));

@@ -13,7 +13,7 @@ use serde_json::{Map, Value as Json, json};
 
 use crate::check::{self, Verdict};
 use crate::hook::{Hook, Probes};
-use crate::master::{self, Ended};
+use crate::master::{self, Ended, Profiling};
 use crate::plan::Plan;
 use crate::recorder::{self, Recorder};
 use crate::scenario::Scenario;
@@ -272,10 +272,15 @@ pub struct RunMetrics<M> {
     pub metrics: M,
 }
 
-/// Where a profiled run's loop time went.
+/// Where a profiled run's loop time went: the seconds in each instance's fmi2DoStep, with
+/// [`Profiling::Exchange`] in each instance's fmi2Get*/fmi2Set* calls of the exchange, and the
+/// rest of the loop (`master`: the exchange's copies, sources, recording; with
+/// [`Profiling::Steps`] also the fmi2Get*/fmi2Set* calls).
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct Profile {
     pub do_step: BTreeMap<String, f64>,
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub exchange: BTreeMap<String, f64>,
     pub master: f64,
 }
 
@@ -367,17 +372,16 @@ pub fn execute_traced<H: Hook>(
     traces: Traces,
     hook: &H,
 ) -> Result<RunReport<H::Metrics>> {
-    execute_full(plan, mode, out, reuse, false, traces, hook)
+    execute_full(plan, mode, out, reuse, Profiling::Off, traces, hook)
 }
 
-/// [`execute`], optionally measuring the time of every instance's steps
-/// ([`RunMetrics::profile`]).
+/// [`execute`], measuring what `profile` asks for ([`RunMetrics::profile`]).
 pub fn execute_with<H: Hook>(
     plan: &Plan,
     mode: Mode,
     out: &Path,
     reuse: bool,
-    profile: bool,
+    profile: Profiling,
     hook: &H,
 ) -> Result<RunReport<H::Metrics>> {
     execute_full(plan, mode, out, reuse, profile, Traces::Csv, hook)
@@ -388,7 +392,7 @@ fn execute_full<H: Hook>(
     mode: Mode,
     out: &Path,
     reuse: bool,
-    profile: bool,
+    profile: Profiling,
     traces: Traces,
     hook: &H,
 ) -> Result<RunReport<H::Metrics>> {
@@ -432,14 +436,25 @@ fn execute_full<H: Hook>(
         real_time_factor: finite(sim / outcome.loop_seconds),
         wall_real_time_factor: finite(sim / wall_time),
         steps_per_second: finite(plan.steps as f64 / outcome.loop_seconds),
-        profile: profile.then(|| Profile {
-            do_step: plan
-                .instances
-                .iter()
-                .zip(&outcome.step_seconds)
-                .map(|(i, s)| (i.name.clone(), *s))
-                .collect(),
-            master: outcome.loop_seconds - outcome.step_seconds.iter().sum::<f64>(),
+        profile: (profile != Profiling::Off).then(|| {
+            let by_instance = |seconds: &[f64]| -> BTreeMap<String, f64> {
+                plan.instances
+                    .iter()
+                    .zip(seconds)
+                    .map(|(i, s)| (i.name.clone(), *s))
+                    .collect()
+            };
+            let exchange = match profile {
+                Profiling::Exchange => by_instance(&outcome.exchange_seconds),
+                _ => BTreeMap::new(),
+            };
+            Profile {
+                do_step: by_instance(&outcome.step_seconds),
+                master: outcome.loop_seconds
+                    - outcome.step_seconds.iter().sum::<f64>()
+                    - exchange.values().sum::<f64>(),
+                exchange,
+            }
         }),
         error: error.as_ref().map(|e| format!("{e:#}")),
         checks: Vec::new(),
@@ -486,11 +501,35 @@ pub struct BenchMode {
     /// The co-simulation's (of `loop_time`) and the whole run's (of `wall_time`).
     pub real_time_factor: f64,
     pub wall_real_time_factor: f64,
-    /// Of the profiled runs: the loop time, the seconds in each instance's steps and in the
-    /// rest of the loop (medians).
+    /// Of the runs profiled with [`Profiling::Steps`]: the loop time, the seconds in each
+    /// instance's steps and in the rest of the loop (medians).
     pub profiled_loop_time: f64,
     pub do_step: Vec<(String, f64)>,
     pub master: f64,
+    /// Of the runs profiled with [`Profiling::Exchange`] (medians): the loop time, the
+    /// seconds in each instance's fmi2Get*/fmi2Set* calls of the exchange (the FMU's side of
+    /// `master`), and the master's own rest (copies, sources, recording, the clock reads).
+    pub exchange_profiled_loop_time: f64,
+    pub exchange: Vec<(String, f64)>,
+    pub master_own: f64,
+}
+
+/// The cost of one clock read of the profiler (`Instant::now`), the median of five batches:
+/// each profiled interval of [`bench`] includes one.
+fn clock_read_seconds() -> f64 {
+    const READS: u32 = 100_000;
+    median(
+        (0..5)
+            .map(|_| {
+                let start = Instant::now();
+                let mut last = start;
+                for _ in 0..READS {
+                    last = std::hint::black_box(Instant::now());
+                }
+                (last - start).as_secs_f64() / f64::from(READS)
+            })
+            .collect(),
+    )
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -501,10 +540,11 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// `cosim bench`: runs `plan` `repeat` times in FMI mode and, when every model is linked, in
 /// native mode (alternating, on this thread), and reports medians, the cost split and the
 /// FMI/native ratio; also checks that both modes wrote identical results. Each repetition runs
-/// each mode twice: profiled (the split; its clock reads slow the loop a little,
-/// `profiled_loop_time`), then plain (the timings and ratios), so that the timed run follows a
-/// run of the same mode (the first run after the other mode's was up to 20% slower here:
-/// colder caches and branch predictors).
+/// each mode three times: profiled by steps (the split between the instances' steps and the
+/// master), profiled by exchange (the split of the master's time between the FMUs' get/set
+/// calls and its own work; its clock reads slow the loop more), then plain (the timings and
+/// ratios), so that the timed run follows a run of the same mode (the first run after the
+/// other mode's was up to 20% slower here: colder caches and branch predictors).
 pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Result<Json> {
     let native_ok = plan.instances.iter().all(|i| {
         crate::native::registered().contains(&i.fmu.description.model_identifier.as_str())
@@ -514,10 +554,11 @@ pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Resul
     } else {
         vec![Mode::Fmi]
     };
-    let mut samples: HashMap<(Mode, bool), Vec<RunMetrics<_>>> = HashMap::new();
+    let profilings = [Profiling::Steps, Profiling::Exchange, Profiling::Off];
+    let mut samples: HashMap<(Mode, Profiling), Vec<RunMetrics<_>>> = HashMap::new();
     for _ in 0..repeat.max(1) {
         for &mode in &modes {
-            for profile in [true, false] {
+            for profile in profilings {
                 let dir = out.join(format!("{mode:?}").to_lowercase());
                 let r = execute_with(plan, mode, &dir, false, profile, hook)?;
                 if let Some(e) = r.error {
@@ -528,31 +569,35 @@ pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Resul
         }
     }
     let summarize = |mode: Mode| {
-        let (runs, profiled) = (&samples[&(mode, false)], &samples[&(mode, true)]);
         type Metrics<H> = RunMetrics<<H as Hook>::Metrics>;
-        let pick = |f: &dyn Fn(&Metrics<H>) -> f64| median(runs.iter().map(f).collect());
-        let pick_profiled =
-            |f: &dyn Fn(&Metrics<H>) -> f64| median(profiled.iter().map(f).collect());
+        let of = |p: Profiling, f: &dyn Fn(&Metrics<H>) -> f64| {
+            median(samples[&(mode, p)].iter().map(f).collect())
+        };
         let profile = |m: &Metrics<H>| m.profile.clone().unwrap_or_default();
-        let do_step = plan
-            .instances
-            .iter()
-            .map(|i| {
-                (
-                    i.name.clone(),
-                    pick_profiled(&|m| profile(m).do_step.get(&i.name).copied().unwrap_or(0.0)),
-                )
-            })
-            .collect();
+        let per_instance = |p: Profiling, part: fn(&Profile) -> &BTreeMap<String, f64>| {
+            plan.instances
+                .iter()
+                .map(|i| {
+                    let s = of(p, &|m| {
+                        part(&profile(m)).get(&i.name).copied().unwrap_or(0.0)
+                    });
+                    (i.name.clone(), s)
+                })
+                .collect()
+        };
+        let plain = |f: &dyn Fn(&Metrics<H>) -> f64| of(Profiling::Off, f);
         BenchMode {
-            wall_time: pick(&|m| m.wall_time),
-            loop_time: pick(&|m| m.loop_time),
-            write_time: pick(&|m| m.write_time),
-            real_time_factor: pick(&|m| m.real_time_factor.unwrap_or(0.0)),
-            wall_real_time_factor: pick(&|m| m.wall_real_time_factor.unwrap_or(0.0)),
-            profiled_loop_time: pick_profiled(&|m| m.loop_time),
-            do_step,
-            master: pick_profiled(&|m| profile(m).master),
+            wall_time: plain(&|m| m.wall_time),
+            loop_time: plain(&|m| m.loop_time),
+            write_time: plain(&|m| m.write_time),
+            real_time_factor: plain(&|m| m.real_time_factor.unwrap_or(0.0)),
+            wall_real_time_factor: plain(&|m| m.wall_real_time_factor.unwrap_or(0.0)),
+            profiled_loop_time: of(Profiling::Steps, &|m| m.loop_time),
+            do_step: per_instance(Profiling::Steps, |p| &p.do_step),
+            master: of(Profiling::Steps, &|m| profile(m).master),
+            exchange_profiled_loop_time: of(Profiling::Exchange, &|m| m.loop_time),
+            exchange: per_instance(Profiling::Exchange, |p| &p.exchange),
+            master_own: of(Profiling::Exchange, &|m| profile(m).master),
         }
     };
     let fmi = summarize(Mode::Fmi);
@@ -560,6 +605,7 @@ pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Resul
         "steps": plan.steps,
         "simulated_time": plan.stop - plan.start,
         "repeat": repeat.max(1),
+        "clock_read": clock_read_seconds(),
         "fmi": fmi,
     });
     if native_ok {

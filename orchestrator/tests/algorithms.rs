@@ -15,6 +15,7 @@ use common::*;
 use orchestrator::fmu::Fmu;
 use orchestrator::hook::NoHook;
 use orchestrator::independence;
+use orchestrator::master::Profiling;
 use orchestrator::plan::{self, Algorithm, Plan};
 use orchestrator::run::{self, Mode};
 use orchestrator::scenario::Scenario;
@@ -133,6 +134,54 @@ fn gauss_seidel_feeds_the_new_outputs_forward() {
         std::fs::read(dir.path().join("r/results.csv")).unwrap(),
         std::fs::read(dir.path().join("j/results.csv")).unwrap()
     );
+}
+
+/// Profiling measures and changes nothing else. Under each algorithm the runs profiled by
+/// steps and by exchange write results.csv byte for byte as the plain run (the reference:
+/// the plain run, itself checked against the recurrence above), and the split adds up: each
+/// instance's steps (and, profiled by exchange, its get/set calls) took time, and the laps,
+/// consecutive intervals of the loop, sum to at most the loop time.
+#[test]
+fn profiling_changes_no_result_and_its_parts_add_up() {
+    let dir = tempdir();
+    let (s, fmus) = chain(dir.path(), "", false);
+    let jacobi = plan::build(&s, &fmus, &[], &[]).unwrap();
+    let (gs_s, _) = chain(dir.path(), "algorithm = \"gauss-seidel\"", false);
+    let gs = plan::build(&gs_s, &fmus, &[], &[]).unwrap();
+    let mut sequential = plan::build(&s, &fmus, &[], &[]).unwrap();
+    sequential.algorithm = Algorithm::SequentialExchange { order: vec![1, 0] };
+    for (name, p) in [("jacobi", &jacobi), ("gs", &gs), ("seq", &sequential)] {
+        let plain = dir.path().join(format!("{name}-off"));
+        run(p, &plain);
+        let expect = std::fs::read(plain.join("results.csv")).unwrap();
+        for profiling in [Profiling::Steps, Profiling::Exchange] {
+            let out = dir.path().join(format!("{name}-{profiling:?}"));
+            let r = run::execute_with(p, Mode::Fmi, &out, false, profiling, &NoHook).unwrap();
+            assert!(r.error.is_none(), "{:?}", r.error);
+            assert_eq!(
+                std::fs::read(out.join("results.csv")).unwrap(),
+                expect,
+                "{name} {profiling:?}"
+            );
+            let prof = r.metrics.profile.unwrap();
+            let exchanged = profiling == Profiling::Exchange;
+            assert_eq!(prof.do_step.len(), 2);
+            assert_eq!(prof.exchange.len(), if exchanged { 2 } else { 0 });
+            assert!(
+                prof.do_step
+                    .values()
+                    .chain(prof.exchange.values())
+                    .all(|s| *s > 0.0),
+                "{name} {profiling:?}: {prof:?}"
+            );
+            let parts: f64 = prof.do_step.values().chain(prof.exchange.values()).sum();
+            assert!(
+                parts <= r.metrics.loop_time && prof.master >= 0.0,
+                "{name} {profiling:?}: {parts} of {} ({prof:?})",
+                r.metrics.loop_time
+            );
+        }
+    }
 }
 
 /// The derived order puts a producer before its consumer whatever the scenario's order;

@@ -9,6 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use common::*;
 use orchestrator::hook::NoHook;
+use orchestrator::master::Profiling;
 use orchestrator::{plan, run, scenario::Scenario};
 
 struct Counting;
@@ -49,32 +50,36 @@ position = "a.u"
 waypoints = [{ t = 0.0, pose = [0.0] }, { t = 0.05, pose = [1.0] }]
 "#;
 
-fn allocations(dir: &std::path::Path, stop: &str) -> usize {
+fn allocations(dir: &std::path::Path, stop: &str, profiling: Profiling) -> usize {
     let text = SCENARIO.replace("STOP", stop);
     let path = write_scenario(dir, &format!("s{stop}.toml"), &text);
     let s = Scenario::load(&path).unwrap();
     let fmus = plan::load_fmus(&s).unwrap();
     let p = plan::build(&s, &fmus, &[], &[]).unwrap();
-    let out = dir.join(format!("out{stop}"));
+    let out = dir.join(format!("out{stop}{profiling:?}"));
+    let execute = || run::execute_with(&p, run::Mode::Fmi, &out, false, profiling, &NoHook);
     // Warm up (the logger, thread-locals), then count one run.
-    run::execute(&p, run::Mode::Fmi, &out, false, &NoHook).unwrap();
+    execute().unwrap();
     let before = ALLOCATIONS.load(Ordering::Relaxed);
-    let r = run::execute(&p, run::Mode::Fmi, &out, false, &NoHook).unwrap();
+    let r = execute().unwrap();
     let n = ALLOCATIONS.load(Ordering::Relaxed) - before;
     assert!(r.error.is_none());
     n
 }
 
+/// Plain and profiled (by steps, by exchange: `cosim bench`'s runs) alike.
 #[test]
 fn the_stepping_loop_does_not_allocate() {
     let dir = tempdir();
-    let short = allocations(dir.path(), "0.1");
-    let long = allocations(dir.path(), "2.0");
-    // 100 vs 2000 steps: metrics and files are written once per run; the difference may
-    // only come from the metrics' per-run vectors, never per step.
-    eprintln!("allocations: {short} (100 steps), {long} (2000 steps)");
-    assert!(
-        long <= short + 2,
-        "{short} allocations for 100 steps, {long} for 2000"
-    );
+    for profiling in [Profiling::Off, Profiling::Steps, Profiling::Exchange] {
+        let short = allocations(dir.path(), "0.1", profiling);
+        let long = allocations(dir.path(), "2.0", profiling);
+        // 100 vs 2000 steps: metrics and files are written once per run; the difference may
+        // only come from the metrics' per-run vectors, never per step.
+        eprintln!("allocations ({profiling:?}): {short} (100 steps), {long} (2000 steps)");
+        assert!(
+            long <= short + 2,
+            "{profiling:?}: {short} allocations for 100 steps, {long} for 2000"
+        );
+    }
 }

@@ -3,7 +3,9 @@
 //! alternating: wall time, real-time factor, the split between plant, controller and master,
 //! the FMI/native ratio), then the same closed loop under the fmpy master of the cross-tool
 //! tests, for cosim's speed-up over it (both loops record into memory; cosim's writing of
-//! results.csv afterwards is reported apart, and in a second ratio). Writes
+//! results.csv afterwards is reported apart, and in a second ratio), and the FMU toolbox's C
+//! container of the same two FMUs next to cosim's master (tests/bench_container.py: the
+//! container's own cost per step, cosim's master share over it). Writes
 //! target/bench/paper/summary.json.
 
 use std::process::Command;
@@ -22,36 +24,38 @@ pub fn run(args: &[String]) -> Result<()> {
 
     let out = target_dir().join("bench/paper");
     let scenario = root().join("scenarios/paper.toml");
-    let bench = Command::new(&cosim)
-        .args(["bench", "--repeat", "5", "--out"])
-        .arg(&out)
-        .arg(&scenario)
-        .arg("--fmu-dir")
-        .arg(target_dir().join("fmu"))
-        .output()
-        .with_context(|| format!("running {}", cosim.display()))?;
-    if !bench.status.success() {
-        bail!(
-            "cosim bench failed:\n{}",
-            String::from_utf8_lossy(&bench.stderr)
-        );
+    let b = json_of(
+        Command::new(&cosim)
+            .args(["bench", "--repeat", "5", "--out"])
+            .arg(&out)
+            .arg(&scenario)
+            .arg("--fmu-dir")
+            .arg(target_dir().join("fmu")),
+        "cosim bench",
+    )?;
+    let f = json_of(
+        Command::new(venv.python())
+            .arg(root().join("tests/bench_fmpy_master.py"))
+            .arg(out.join("fmi"))
+            .arg("3")
+            .current_dir(root().join("tests")),
+        "the fmpy master (tests/bench_fmpy_master.py)",
+    )?;
+    // Three alternating pairs of `cosim bench --repeat 5`, the paper task and the container.
+    let mut c = json_of(
+        Command::new(venv.python())
+            .arg(root().join("tests/bench_container.py"))
+            .arg(&cosim)
+            .arg(target_dir().join("fmu"))
+            .arg(&scenario)
+            .arg(target_dir().join("bench/container"))
+            .args(["3", "5"])
+            .current_dir(root().join("tests")),
+        "the container benchmark (tests/bench_container.py)",
+    )?;
+    if let Some(m) = c.as_object_mut() {
+        m.remove("samples");
     }
-    let b: Value = serde_json::from_slice(&bench.stdout).context("cosim bench's JSON")?;
-
-    let fmpy = Command::new(venv.python())
-        .arg(root().join("tests/bench_fmpy_master.py"))
-        .arg(out.join("fmi"))
-        .arg("3")
-        .current_dir(root().join("tests"))
-        .output()
-        .context("running the fmpy master")?;
-    if !fmpy.status.success() {
-        bail!(
-            "the fmpy master failed:\n{}",
-            String::from_utf8_lossy(&fmpy.stderr)
-        );
-    }
-    let f: Value = serde_json::from_slice(&fmpy.stdout).context("the fmpy master's JSON")?;
 
     let num = |v: &Value, path: &[&str]| -> Result<f64> {
         path.iter()
@@ -65,6 +69,15 @@ pub fn run(args: &[String]) -> Result<()> {
             .and_then(|a| a.iter().find(|e| e[0] == name))
             .and_then(|e| e[1].as_f64())
             .with_context(|| format!("missing {mode}.do_step {name}"))
+    };
+    // The FMUs' time in the master's fmi2Get*/fmi2Set* calls, over the instances.
+    let exchange = |b: &Value| -> Result<f64> {
+        b["fmi"]["exchange"]
+            .as_array()
+            .context("missing fmi.exchange")?
+            .iter()
+            .map(|e| e[1].as_f64().context("fmi.exchange: not a number"))
+            .sum()
     };
     let steps = num(&b, &["steps"])?;
     let fmi_wall = num(&b, &["fmi", "wall_time"])?;
@@ -81,7 +94,9 @@ pub fn run(args: &[String]) -> Result<()> {
             "real_time_factor": num(&b, &["fmi", "real_time_factor"])?,
             "wall_real_time_factor": num(&b, &["fmi", "wall_real_time_factor"])?,
             "us_per_step": { "plant": us(split("fmi", "plant")?), "controller": us(split("fmi", "controller")?),
-                             "master": us(num(&b, &["fmi", "master"])?) },
+                             "master": us(num(&b, &["fmi", "master"])?),
+                             "master_own": us(num(&b, &["fmi", "master_own"])?),
+                             "exchange_calls": us(exchange(&b)?) },
         },
         "native": { "wall_s": num(&b, &["native", "wall_time"])?, "real_time_factor": num(&b, &["native", "real_time_factor"])? },
         "fmi_over_native": num(&b, &["fmi_over_native"])?,
@@ -90,6 +105,8 @@ pub fn run(args: &[String]) -> Result<()> {
         "fmpy_master_wall_s": fmpy_wall,
         "speedup_over_fmpy": fmpy_wall / fmi_loop,
         "speedup_over_fmpy_with_writing": fmpy_wall / fmi_wall,
+        // The toolbox's C container on the same FMUs and task, its own pairs of runs.
+        "fmu_toolbox_container": c,
     });
     std::fs::write(
         out.join("summary.json"),
@@ -97,4 +114,13 @@ pub fn run(args: &[String]) -> Result<()> {
     )?;
     println!("{}", serde_json::to_string_pretty(&summary)?);
     Ok(())
+}
+
+/// Runs `cmd` and parses its standard output as JSON; fails with its standard error.
+fn json_of(cmd: &mut Command, what: &str) -> Result<Value> {
+    let out = cmd.output().with_context(|| format!("running {what}"))?;
+    if !out.status.success() {
+        bail!("{what} failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    }
+    serde_json::from_slice(&out.stdout).with_context(|| format!("the JSON of {what}"))
 }
