@@ -24,7 +24,9 @@ CLOCK_REALTIME truncated to milliseconds, far coarser than a 2 us step; two proc
 one after the other (the container alone against the scenario alone) differed by more than the
 container's cost on this shared machine.
 
-Prints JSON (medians over the pairs, us per communication step) on stdout.
+Prints JSON (medians over the pairs, us per communication step) on stdout; the ratio of cosim's
+master share to the container's own cost, of the medians, and pair by pair with each share
+divided by the FMUs' steps of its own run (a loaded machine slows a whole run, both alike).
 """
 
 import json
@@ -145,8 +147,13 @@ def main():
         side = bench(binary, None, both, out / "bench_both", repeat)["do_step"]
         container = side.pop(INSTANCE)
         embedded = sum(side.values())
+        steps = sum(ours["do_step"].values())
         samples.append({"cosim": ours, "container_do_step": container, "embedded_do_step": embedded,
-                        "container_own": container - embedded})
+                        "container_own": container - embedded,
+                        # Each share per us of the FMUs' own steps in its run: a load that slows
+                        # the whole run slows both alike.
+                        "cosim_master_over_steps": ours["master"] / steps,
+                        "container_own_over_steps": (container - embedded) / embedded})
     med = lambda f: statistics.median(f(s) for s in samples)  # noqa: E731
     own = med(lambda s: s["container_own"])
     master = med(lambda s: s["cosim"]["master"])
@@ -164,6 +171,9 @@ def main():
             "container_own": own,
         },
         "cosim_master_over_container_own": master / own if own > 0 else None,
+        # The same ratio pair by pair, each share relative to the FMUs' steps of its run.
+        "cosim_master_over_container_own_normalized": med(
+            lambda s: s["cosim_master_over_steps"] / s["container_own_over_steps"]),
         "samples": samples,
     }, indent=2))
 

@@ -213,17 +213,44 @@ fn fail(plan: &Plan, instance: usize, call: &str, t: f64, f: Failure) -> anyhow:
     anyhow!("instance `{name}`: {call} returned {f} at t = {t}\nFMU log of `{name}`:\n{log}")
 }
 
+/// A copy of `len` consecutive values, from `from` (an instance's outputs, or a source's
+/// values) at `at` into an instance's Real inputs at `to`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Span {
+    from: usize,
+    at: usize,
+    to: usize,
+    len: usize,
+}
+
+/// Appends the copy of one value, extending the last span when it continues it (`q[1..7]`
+/// into `q[1..7]` is one span of 7).
+fn push_span(spans: &mut Vec<Span>, from: usize, at: usize, to: usize) {
+    match spans.last_mut() {
+        Some(s) if s.from == from && s.at + s.len == at && s.to + s.len == to => s.len += 1,
+        _ => spans.push(Span {
+            from,
+            at,
+            to,
+            len: 1,
+        }),
+    }
+}
+
 /// The copies of one link step into an instance's inputs, precomputed once from the plan's
-/// links and sources (each input has one driver, `plan::connections`): Real outputs copied
-/// as such, the other kinds through f64 (exact for i32 and 0/1), then the source values.
+/// links and sources (each input has one driver, `plan::connections`): Real values copied
+/// as such, in spans of consecutive values, the other kinds through f64 (exact for i32 and
+/// 0/1); the links, then the source values.
 #[derive(Default)]
 struct LinksInto {
-    /// (from instance, from index, to index) of the Real links.
-    real: Vec<(usize, usize, usize)>,
+    /// The Real links (`from`: the instance) and the sources' values into Real inputs
+    /// (`from`: the source).
+    real: Vec<Span>,
+    sources: Vec<Span>,
     /// The Integer and Boolean links: (from slot, to kind, to index).
     other: Vec<(Slot, Kind, usize)>,
-    /// (source, value of the source, to kind, to index).
-    sources: Vec<(usize, usize, Kind, usize)>,
+    /// The sources' values into Integer and Boolean inputs: (source, value, to kind, to index).
+    other_sources: Vec<(usize, usize, Kind, usize)>,
 }
 
 impl LinksInto {
@@ -236,16 +263,18 @@ impl LinksInto {
             let to = &mut into[l.to.instance];
             match (l.from.kind, l.to.kind) {
                 (Kind::Real, Kind::Real) => {
-                    to.real.push((l.from.instance, l.from.index, l.to.index))
+                    push_span(&mut to.real, l.from.instance, l.from.index, l.to.index)
                 }
                 (_, kind) => to.other.push((l.from, kind, l.to.index)),
             }
         }
         for (s, src) in plan.sources.iter().enumerate() {
             for (j, slot) in src.targets.iter().enumerate() {
-                into[slot.instance]
-                    .sources
-                    .push((s, j, slot.kind, slot.index));
+                let to = &mut into[slot.instance];
+                match slot.kind {
+                    Kind::Real => push_span(&mut to.sources, s, j, slot.index),
+                    kind => to.other_sources.push((s, j, kind, slot.index)),
+                }
             }
         }
         into
@@ -332,13 +361,17 @@ impl Runtime<'_> {
     fn link(&mut self, i: usize) {
         let (reads, out, into) = (&self.reads, &self.source_out, &self.into[i]);
         let w = &mut self.writes[i];
-        for &(from, a, b) in &into.real {
-            w.real.values[b] = reads[from].real.values[a];
+        for s in &into.real {
+            w.real.values[s.to..s.to + s.len]
+                .copy_from_slice(&reads[s.from].real.values[s.at..s.at + s.len]);
         }
         for &(from, kind, b) in &into.other {
             w.set_value(kind, b, reads[from.instance].value(from.kind, from.index));
         }
-        for &(s, j, kind, b) in &into.sources {
+        for s in &into.sources {
+            w.real.values[s.to..s.to + s.len].copy_from_slice(&out[s.from][s.at..s.at + s.len]);
+        }
+        for &(s, j, kind, b) in &into.other_sources {
             w.set_value(kind, b, out[s][j]);
         }
     }
@@ -645,4 +678,36 @@ fn initialize(plan: &Plan, slaves: &mut [Box<dyn Slave>], signals: &mut [Signal]
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Consecutive copies merge into one span; a gap on either side, or another origin,
+    /// starts a new one (the spans copy exactly the values the element-wise links name).
+    #[test]
+    fn consecutive_copies_merge_into_spans() {
+        let mut spans = Vec::new();
+        for (from, at, to) in [
+            (0, 0, 3),
+            (0, 1, 4),
+            (0, 2, 5),
+            (0, 4, 6),
+            (1, 5, 7),
+            (1, 6, 9),
+        ] {
+            push_span(&mut spans, from, at, to);
+        }
+        let span = |from, at, to, len| Span { from, at, to, len };
+        assert_eq!(
+            spans,
+            [
+                span(0, 0, 3, 3),
+                span(0, 4, 6, 1),
+                span(1, 5, 7, 1),
+                span(1, 6, 9, 1)
+            ]
+        );
+    }
 }

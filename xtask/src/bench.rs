@@ -41,7 +41,7 @@ pub fn run(args: &[String]) -> Result<()> {
             .current_dir(root().join("tests")),
         "the fmpy master (tests/bench_fmpy_master.py)",
     )?;
-    // Three alternating pairs of `cosim bench --repeat 5`, the paper task and the container.
+    // Five alternating pairs of `cosim bench --repeat 5`: the paper task, then it and the container side by side.
     let mut c = json_of(
         Command::new(venv.python())
             .arg(root().join("tests/bench_container.py"))
@@ -49,7 +49,7 @@ pub fn run(args: &[String]) -> Result<()> {
             .arg(target_dir().join("fmu"))
             .arg(&scenario)
             .arg(target_dir().join("bench/container"))
-            .args(["3", "5"])
+            .args(["5", "5"])
             .current_dir(root().join("tests")),
         "the container benchmark (tests/bench_container.py)",
     )?;
