@@ -276,6 +276,24 @@ fn sampled_designs_are_the_same_whatever_jobs_or_shards() {
     }
 }
 
+/// The sweep of [`SWEEP`] with a check (y >= 0 after 0.9 s) that passes for T = 0.5 and
+/// fails for T = 0.2, in `dir`.
+fn checked_scenario(dir: &Path) -> std::path::PathBuf {
+    let checked = format!(
+        "{SWEEP}\n[[checks]]\nname = \"high\"\nvariable = \"lag.y\"\nafter = 0.9\nmin = 0.0\n"
+    );
+    write_scenario(dir, "sweep.toml", &checked)
+}
+
+/// `cosim merge DIRS --out OUT` (which must succeed): the merged summary.csv.
+fn merge_summaries(dirs: &[&Path], out: &Path) -> Vec<u8> {
+    let mut args = vec!["merge"];
+    args.extend(dirs.iter().map(|d| d.to_str().unwrap()));
+    args.extend(["--out", out.to_str().unwrap()]);
+    ok(&cosim(&args));
+    std::fs::read(out.join("summary.csv")).unwrap()
+}
+
 /// Issue 17, item 5: `--traces none` writes no results.csv, and its summary.csv (status, the
 /// hook's metrics and a check's verdict, all computed from the probes in memory) is byte for
 /// byte the `--traces csv` sweep's (the reference: today's output), with --jobs 1, --jobs 2
@@ -285,10 +303,7 @@ fn sampled_designs_are_the_same_whatever_jobs_or_shards() {
 #[test]
 fn traces_none_keeps_the_summary_and_writes_no_results() {
     let dir = tempdir();
-    let checked = format!(
-        "{SWEEP}\n[[checks]]\nname = \"high\"\nvariable = \"lag.y\"\nafter = 0.9\nmin = 0.0\n"
-    );
-    let scenario = write_scenario(dir.path(), "sweep.toml", &checked);
+    let scenario = checked_scenario(dir.path());
     let csv = dir.path().join("csv");
     sweep(&scenario, &csv, &["--jobs", "1"]);
     let reference = std::fs::read(csv.join("summary.csv")).unwrap();
@@ -320,18 +335,7 @@ fn traces_none_keeps_the_summary_and_writes_no_results() {
         none("s2", &["--shard", "2/2", "--jobs", "2"]),
         dir.path().join("merged"),
     );
-    let o = cosim(&[
-        "merge",
-        a.to_str().unwrap(),
-        b.to_str().unwrap(),
-        "--out",
-        merged.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(
-        std::fs::read(merged.join("summary.csv")).unwrap(),
-        reference
-    );
+    assert_eq!(merge_summaries(&[&a, &b], &merged), reference);
     let o = cosim(&[
         "sweep",
         scenario.to_str().unwrap(),
@@ -342,4 +346,95 @@ fn traces_none_keeps_the_summary_and_writes_no_results() {
     ]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("--traces"));
+}
+
+/// Issue 17, item 5: `--run-files none` writes no run.json or metrics.json, and with
+/// `--traces none` no `runs/` folder at all; summary.csv (the hook's metrics, a check's
+/// verdicts) is byte for byte the default sweep's (the reference: today's layout), with
+/// --jobs 1, --jobs 2, and two shards merged; `merge --missing` reads such shards too.
+/// With `--traces csv --run-files none` each run folder holds only its results.csv, equal
+/// to the default sweep's byte for byte.
+#[test]
+fn run_files_none_keeps_the_summary_and_writes_no_run_files() {
+    let dir = tempdir();
+    let scenario = checked_scenario(dir.path());
+    let all = dir.path().join("all");
+    sweep(&scenario, &all, &["--jobs", "1"]);
+    let reference = std::fs::read(all.join("summary.csv")).unwrap();
+    let info = std::fs::read(all.join("sweep.json")).unwrap();
+    let bare = |name: &str, extra: &[&str]| {
+        let out = dir.path().join(name);
+        let mut args = vec!["--traces", "none", "--run-files", "none"];
+        args.extend_from_slice(extra);
+        sweep(&scenario, &out, &args);
+        out
+    };
+    for (name, jobs) in [("b1", "1"), ("b2", "2")] {
+        let out = bare(name, &["--jobs", jobs]);
+        assert_eq!(std::fs::read(out.join("summary.csv")).unwrap(), reference);
+        assert_eq!(std::fs::read(out.join("sweep.json")).unwrap(), info);
+        let mut files: Vec<_> = std::fs::read_dir(&out)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        files.sort();
+        assert_eq!(files, ["summary.csv", "sweep.json"], "{}", out.display());
+    }
+    let (a, b, merged) = (
+        bare("s1", &["--shard", "1/2"]),
+        bare("s2", &["--shard", "2/2", "--jobs", "2"]),
+        dir.path().join("merged"),
+    );
+    let o = cosim(&["merge", a.to_str().unwrap(), "--missing"]);
+    assert_eq!(ok(&o).trim(), "1,3,5");
+    assert_eq!(merge_summaries(&[&a, &b], &merged), reference);
+
+    let only = dir.path().join("only");
+    sweep(&scenario, &only, &["--run-files", "none", "--jobs", "2"]);
+    assert_eq!(std::fs::read(only.join("summary.csv")).unwrap(), reference);
+    let runs: Vec<_> = std::fs::read_dir(only.join("runs")).unwrap().collect();
+    assert_eq!(runs.len(), 6);
+    for r in runs {
+        let r = r.unwrap();
+        let files: Vec<_> = std::fs::read_dir(r.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(files, ["results.csv"], "{}", r.path().display());
+        assert_eq!(
+            std::fs::read(r.path().join("results.csv")).unwrap(),
+            std::fs::read(all.join("runs").join(r.file_name()).join("results.csv")).unwrap()
+        );
+    }
+}
+
+/// Issue 17, item 5: the plans are validated in parallel, yet the error is the lowest
+/// failing run's, as one thread checking run after run reports it (every odd run of this
+/// 24-run sweep has an unknown `method` item; run 1 is the first), whatever --jobs, for
+/// `sweep` and `check`; nothing is written.
+#[test]
+fn parallel_validation_reports_the_lowest_failing_run() {
+    let dir = tempdir();
+    let text = SWEEP.replace(
+        "lag.k = [1.0, 2.0, 3.0]\n\"lag.T\" = [0.2, 0.5]",
+        "lag.k = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0]\n\
+         lag.method = [\"exact\", \"rk4\"]",
+    );
+    let scenario = write_scenario(dir.path(), "bad.toml", &text);
+    for jobs in ["1", "2", "2", "2"] {
+        let out = dir.path().join(format!("o{jobs}"));
+        let o = cosim(&[
+            "sweep",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--jobs",
+            jobs,
+        ]);
+        let e = refused(&o, &["sweep run 1 (k=1.0_method=rk4)", "`rk4` is not an item"]);
+        assert!(!e.contains("sweep run 3"), "{e}");
+        assert!(!out.exists());
+    }
+    let o = cosim(&["check", scenario.to_str().unwrap()]);
+    refused(&o, &["sweep run 1 (k=1.0_method=rk4)"]);
 }

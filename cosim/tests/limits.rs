@@ -103,6 +103,37 @@ fn a_sweep_too_large_to_write_is_refused_with_its_estimate() {
     ]));
     assert!(text.contains("1024 run(s)"), "{text}");
     assert!(text.contains("estimated output: at most"), "{text}");
+    // Only what is written counts (issue 17, item 5): without traces and run files the
+    // sweep writes its summary.csv and sweep.json only (under 2 MiB here), with run
+    // files but no traces 1024 x (run.json + 64 KiB), about 70 MB (under 1G, over 50M), with
+    // traces still too much.
+    let text = ok(&cosim(&[
+        "check",
+        s(&scenario),
+        "--max-output-bytes",
+        "2M",
+        "--traces",
+        "none",
+        "--run-files",
+        "none",
+    ]));
+    assert!(text.contains("1024 run(s)"), "{text}");
+    ok(&cosim(&[
+        "check",
+        s(&scenario),
+        "--max-output-bytes",
+        "1G",
+        "--traces",
+        "none",
+    ]));
+    refused(
+        &cosim(&["check", s(&scenario), "--max-output-bytes", "50M", "--traces", "none"]),
+        &["the sweep of 1024 runs would write about"],
+    );
+    refused(
+        &cosim(&["check", s(&scenario), "--max-output-bytes", "1G", "--run-files", "none"]),
+        &["the sweep of 1024 runs would write about"],
+    );
     // --max-runs lowers the run ceiling.
     refused(
         &cosim(&["check", s(&scenario), "--max-runs", "1000"]),

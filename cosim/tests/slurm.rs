@@ -222,9 +222,10 @@ fn sweep_scenario(dir: &Path, name: &str, stop: f64, substeps: u32) -> PathBuf {
     write_scenario(dir, name, &text)
 }
 
-/// `cosim slurm SCENARIO --shards 4 --out OUT --submit`: the array's and the merge's job ids.
-fn submit(cluster: &Cluster, scenario: &str, out: &Path) -> Vec<String> {
-    let args = [
+/// `cosim slurm SCENARIO --shards 4 --out OUT --submit [extra]`: the array's and the merge's
+/// job ids.
+fn submit(cluster: &Cluster, scenario: &str, out: &Path, extra: &[&str]) -> Vec<String> {
+    let mut args = vec![
         "slurm",
         scenario,
         "--shards",
@@ -233,6 +234,7 @@ fn submit(cluster: &Cluster, scenario: &str, out: &Path) -> Vec<String> {
         out.to_str().unwrap(),
         "--submit",
     ];
+    args.extend_from_slice(extra);
     let ids: Vec<String> = run_ok(cosim_cmd(cluster, &args))
         .split_whitespace()
         .map(str::to_string)
@@ -252,7 +254,8 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
     let w = work.path();
 
     // 1. `cosim slurm --submit`: a 4-task array and its dependent merge, against the
-    //    unsharded sweep.
+    //    unsharded sweep; the tasks write no per-run files (`--traces none --run-files
+    //    none`, passed on to every task's sweep), which the merge does not need.
     let fast = sweep_scenario(w, "fast.toml", 2.0, 1);
     let f = fast.to_str().unwrap();
     run_ok(cosim_cmd(
@@ -267,7 +270,8 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
         ],
     ));
     let out = w.join("array");
-    let ids = submit(&cluster, f, &out);
+    let bare = ["--traces", "none", "--run-files", "none"];
+    let ids = submit(&cluster, f, &out, &bare);
     assert_eq!(cluster.wait_done(&ids[1]), "COMPLETED", "the merge job");
     assert_eq!(
         std::fs::read(out.join("merged/summary.csv")).unwrap(),
@@ -276,6 +280,7 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
     );
     for k in 1..=4 {
         assert!(out.join(format!("shard-{k}/summary.csv")).exists());
+        assert!(!out.join(format!("shard-{k}/runs")).exists(), "shard {k} wrote runs/");
     }
 
     // 2. A task killed mid-run: the merge never runs, `merge --missing` names the task's
@@ -283,7 +288,7 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
     let slow = sweep_scenario(w, "slow.toml", 500.0, 1000);
     let s = slow.to_str().unwrap();
     let out = w.join("killed");
-    let ids = submit(&cluster, s, &out);
+    let ids = submit(&cluster, s, &out, &[]);
     let task2 = format!("{}_2", ids[0]);
     wait_for(|| cluster.state(&task2) == "RUNNING", "task 2 to run");
     run_ok({

@@ -3,8 +3,8 @@
 //! re-uses them across runs with fmi2Reset), sharded for clusters (`--shard K/N` runs the
 //! indices i with i % N == K - 1, K from 1), and merged (`cosim merge`).
 //!
-//! Output: `runs/<index>-<name>/` per run (results unless `--traces none`, run.json,
-//! metrics.json), `summary.csv`
+//! Output: `runs/<index>-<name>/` per run (results unless `--traces none`, run.json and
+//! metrics.json unless `--run-files none`; no `runs/` when a run writes neither), `summary.csv`
 //! (one row per run, sorted by index; only deterministic columns, so it is identical whatever
 //! `--jobs` or sharding) and `sweep.json` (the parameters, the run count and the shard).
 
@@ -21,7 +21,7 @@ use crate::design::Design;
 use crate::fmu::Fmu;
 use crate::hook::{Hook, summary_fields};
 use crate::plan;
-use crate::run::{self, Limits, Mode, RunMetrics, Traces};
+use crate::run::{self, Limits, Mode, Output, RunFiles, RunMetrics, Traces};
 use crate::scenario::Scenario;
 
 /// A shard `K/N` (1 <= K <= N).
@@ -278,15 +278,37 @@ pub struct Checked {
     pub warnings: Vec<String>,
 }
 
-/// Checks a sweep before it starts, in this order: the run count (checked product) against
-/// `limits.max_runs` (before any run is built, so a 2^64-run sweep is refused at once),
-/// every run's plan (cheap: no FMU is instantiated), then the output of the runs of `shard`
-/// against `limits.max_output_bytes` and one run's memory against `limits.max_memory_bytes`.
-/// Every run has `hook`'s probes, summary columns and metric checks against its metrics.json.
+/// Checks a sweep writing every file ([`validate_for`] with the default [`Output`]).
 pub fn validate<H: Hook>(
     scenario: &Scenario,
     fmus: &[Arc<Fmu>],
     subset: &Subset,
+    limits: &Limits,
+    hook: &H,
+) -> Result<Checked> {
+    validate_for(scenario, fmus, subset, Output::default(), limits, hook)
+}
+
+/// Runs whose plans [`validate_for`] builds at once (in parallel) before it folds their
+/// estimates in index order: a sweep refused by its output builds at most this many plans
+/// past the run that exceeds it.
+const VALIDATE_CHUNK: usize = 1024;
+
+/// Checks a sweep before it starts, in this order: the run count (checked product) against
+/// `limits.max_runs` (before any run is built, so a 2^64-run sweep is refused at once),
+/// every run's plan (cheap: no FMU is instantiated), then what the runs of `subset` write
+/// (`output`: only what is written counts) against `limits.max_output_bytes` and one run's
+/// memory against `limits.max_memory_bytes`. Every run has `hook`'s probes, summary columns
+/// and metric checks against its metrics.json.
+///
+/// The plans are built in parallel on the current rayon pool (the sweep's), a chunk of
+/// [`VALIDATE_CHUNK`] runs at a time, and checked in index order: the error reported is
+/// the one of the lowest failing index, the same as one thread checking run after run.
+pub fn validate_for<H: Hook>(
+    scenario: &Scenario,
+    fmus: &[Arc<Fmu>],
+    subset: &Subset,
+    output: Output,
     limits: &Limits,
     hook: &H,
 ) -> Result<Checked> {
@@ -334,19 +356,39 @@ pub fn validate<H: Hook>(
     let mut run_memory_bytes = 0;
     let mut selected = 0;
     let mut warnings = Vec::new();
-    for index in 0..total {
+    // One run's plan and, for a run of the subset, its estimate checked against one run's
+    // limits; run 0 also gives the warnings and checks the metric keys.
+    let check = |index: usize| -> Result<(Option<run::Estimate>, Vec<String>)> {
         let r = spec(&design, index);
         let p = plan::build(scenario, fmus, &r.values, probes)
             .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
         if index == 0 {
-            warnings.clone_from(&p.warnings);
             run::check_metric_keys::<H>(&p)?;
         }
-        if subset.contains(index) {
-            let e = run::estimate(&p).with_context(|| format!("sweep run {index}"))?;
-            limits
-                .check_run(&e)
-                .with_context(|| format!("sweep run {index} ({})", r.name))?;
+        let warnings = if index == 0 {
+            p.warnings.clone()
+        } else {
+            Vec::new()
+        };
+        if !subset.contains(index) {
+            return Ok((None, warnings));
+        }
+        let e = run::estimate_for(&p, output).with_context(|| format!("sweep run {index}"))?;
+        limits
+            .check_run(&e)
+            .with_context(|| format!("sweep run {index} ({})", r.name))?;
+        Ok((Some(e), warnings))
+    };
+    let mut start = 0;
+    while start < total {
+        let end = total.min(start.saturating_add(VALIDATE_CHUNK));
+        let checked: Vec<_> = (start..end).into_par_iter().map(check).collect();
+        for result in checked {
+            let (estimate, w) = result?;
+            if !w.is_empty() {
+                warnings = w;
+            }
+            let Some(e) = estimate else { continue };
             run_memory_bytes = run_memory_bytes.max(e.memory_bytes);
             output_bytes = output_bytes
                 .saturating_add(e.output_bytes())
@@ -368,6 +410,7 @@ pub fn validate<H: Hook>(
                 );
             }
         }
+        start = end;
     }
     Ok(Checked {
         total,
@@ -420,6 +463,9 @@ pub struct SweepOptions {
     pub mode: Mode,
     /// Whether each run writes its results.csv (`--traces`); the summary is the same.
     pub traces: Traces,
+    /// Whether each run writes run.json and metrics.json (`--run-files`); the summary is
+    /// the same.
+    pub run_files: RunFiles,
     /// Re-use instances across runs (fmi2Reset) instead of instantiating for every run.
     pub reuse: bool,
     pub progress: bool,
@@ -467,7 +513,21 @@ pub fn sweep_limited<H: Hook>(
             .iter()
             .map(|(c, _)| format!("check.{}", c.name)),
     );
-    let checked = validate(scenario, fmus, &opts.subset, limits, hook)?;
+    let output = Output {
+        traces: opts.traces,
+        run_files: opts.run_files,
+    };
+    // The plans are checked on as many threads as the runs will have (at most).
+    let threads = opts.jobs.clamp(1, MAX_JOBS);
+    let build_pool = |n: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .context("cannot start worker threads")
+    };
+    let mut pool = build_pool(threads)?;
+    let checked =
+        pool.install(|| validate_for(scenario, fmus, &opts.subset, output, limits, hook))?;
     for w in &checked.warnings {
         eprintln!("cosim: warning: {w}");
     }
@@ -477,8 +537,13 @@ pub fn sweep_limited<H: Hook>(
         .filter(|&i| opts.subset.contains(i))
         .map(|i| spec(&design, i))
         .collect();
-    std::fs::create_dir_all(out.join("runs"))
-        .with_context(|| format!("cannot create {}", out.display()))?;
+    let folder = if output.writes_files() {
+        out.join("runs")
+    } else {
+        out.to_path_buf()
+    };
+    std::fs::create_dir_all(&folder)
+        .with_context(|| format!("cannot create {}", folder.display()))?;
 
     let bar = if opts.progress {
         indicatif::ProgressBar::new(selected.len() as u64)
@@ -514,10 +579,9 @@ pub fn sweep_limited<H: Hook>(
         );
         jobs = 1;
     }
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .context("cannot start worker threads")?;
+    if jobs != threads {
+        pool = build_pool(jobs)?;
+    }
     type Row<M> = (usize, String, Option<String>, Option<RunMetrics<M>>);
     let rows: Vec<Row<H::Metrics>> = pool.install(|| {
         selected
@@ -525,7 +589,7 @@ pub fn sweep_limited<H: Hook>(
             .map(|r| {
                 let dir = out.join("runs").join(format!("{:04}-{}", r.index, r.name));
                 let result = plan::build(scenario, fmus, &r.values, &probes).and_then(|p| {
-                    run::execute_traced(&p, opts.mode, &dir, opts.reuse, opts.traces, hook)
+                    run::execute_output(&p, opts.mode, &dir, opts.reuse, output, hook)
                 });
                 let mut values: Vec<String> = vec![r.index.to_string(), csv_field(&r.name)];
                 values.extend(r.values.iter().map(|(_, v)| csv_field(&show(v))));
@@ -576,16 +640,16 @@ pub fn sweep_limited<H: Hook>(
         metrics.push((index, m));
     }
     std::fs::write(out.join("summary.csv"), &text).context("cannot write summary.csv")?;
-    let info = json!({
+    let (shard, listed) = opts.subset.describe();
+    let mut info = json!({
         "scenario": std::path::absolute(&scenario.origin).unwrap_or(scenario.origin.clone()).display().to_string(),
         "runs": total,
-        "shard": opts.subset.describe().0,
+        "shard": shard,
     });
-    let mut info = info;
     if let (Some(o), serde_json::Value::Object(d)) = (info.as_object_mut(), design.describe()) {
         o.extend(d);
     }
-    if let Some(selected) = opts.subset.describe().1 {
+    if let Some(selected) = listed {
         info["selected"] = json!(selected);
     }
     std::fs::write(

@@ -74,6 +74,28 @@ impl LimitArgs {
     }
 }
 
+/// What each run of a sweep writes ([`run::Output`]): `--traces`, `--run-files`.
+#[derive(Args, Clone, Copy, Debug, Default)]
+pub struct OutputArgs {
+    /// Per-run results: `csv` writes runs/*/results.csv, `none` writes none (the summary
+    /// and metrics.json, computed from the probes in memory, are the same).
+    #[arg(long, value_enum, default_value = "csv")]
+    pub traces: run::Traces,
+    /// Per-run files: `all` writes runs/*/run.json and metrics.json, `none` writes neither
+    /// (summary.csv and sweep.json are the same, and `cosim merge` needs only them).
+    #[arg(long, value_enum, default_value = "all")]
+    pub run_files: run::RunFiles,
+}
+
+impl OutputArgs {
+    pub fn output(&self) -> run::Output {
+        run::Output {
+            traces: self.traces,
+            run_files: self.run_files,
+        }
+    }
+}
+
 /// `123`, `64K`, `10G` (binary multiples; `B`, `iB` accepted: `10GiB`), checked.
 pub fn parse_size(s: &str) -> Result<u64, String> {
     let t = s.trim();
@@ -158,10 +180,8 @@ pub enum Command {
         /// Instantiate afresh for every run instead of re-using instances with fmi2Reset.
         #[arg(long)]
         no_reuse: bool,
-        /// Per-run results: `csv` writes runs/*/results.csv, `none` writes none (the summary
-        /// and metrics.json, computed from the probes in memory, are the same).
-        #[arg(long, value_enum, default_value = "csv")]
-        traces: run::Traces,
+        #[command(flatten)]
+        output: OutputArgs,
         #[command(flatten)]
         limits: LimitArgs,
     },
@@ -200,6 +220,9 @@ pub enum Command {
         /// Submit the array, then the merge with --dependency=afterok.
         #[arg(long)]
         submit: bool,
+        /// What each shard's runs write (passed on to `cosim sweep`).
+        #[command(flatten)]
+        output: OutputArgs,
     },
     /// Write the scenario as an SSP 1.0 archive (SystemStructure.ssd, its FMUs, one .ssv
     /// parameter set per component and run; sources as setpoint FMU components) for other
@@ -238,6 +261,10 @@ pub enum Command {
         /// gauss-seidel/, jacobi-clock-sum/, independence.json).
         #[arg(long, short)]
         out: Option<PathBuf>,
+        /// What a sweep's runs would write (as `cosim sweep` takes it): the estimate counts
+        /// only that.
+        #[command(flatten)]
+        output: OutputArgs,
         #[command(flatten)]
         limits: LimitArgs,
     },
@@ -384,7 +411,7 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
             runs,
             native,
             no_reuse,
-            traces,
+            output,
             limits,
         } => {
             let (s, fmus) = load_sets(&scenario, global, ssp::import::Sets::Every)?;
@@ -397,7 +424,8 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
                 jobs: jobs.unwrap_or_else(cores),
                 subset,
                 mode: mode(native),
-                traces,
+                traces: output.traces,
+                run_files: output.run_files,
                 reuse: !no_reuse,
                 progress: true,
             };
@@ -453,6 +481,7 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
             cpus_per_task,
             time,
             submit,
+            output,
         } => {
             let (s, fmus) = load_sets(&scenario, global, ssp::import::Sets::Every)?;
             if s.sweep.is_none() {
@@ -461,7 +490,8 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
                     scenario.display()
                 );
             }
-            batch::validate(&s, &fmus, &Subset::All, &Limits::default(), hook)?;
+            let output = output.output();
+            batch::validate_for(&s, &fmus, &Subset::All, output, &Limits::default(), hook)?;
             let absolute = |p: &Path| {
                 std::path::absolute(p).with_context(|| format!("cannot resolve {}", p.display()))
             };
@@ -473,6 +503,7 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
                 cpus_per_task,
                 time,
                 out: absolute(&out)?,
+                output,
             };
             let (array, merge) = job.write()?;
             eprintln!("cosim: wrote {} and {}", array.display(), merge.display());
@@ -560,15 +591,17 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
             scenario,
             independence,
             out,
+            output,
             limits,
         } => {
             let limits = limits.limits();
             let (s, fmus) = load_sets(&scenario, global, ssp::import::Sets::Every)?;
             let p = plan::build(&s, &fmus, &[], &hook.probes(&s, &fmus))?;
             warn(&p);
-            let e = run::estimate(&p)?;
+            let e = run::estimate_for(&p, output.output())?;
             let (runs, output_bytes) = if s.sweep.is_some() {
-                let c = batch::validate(&s, &fmus, &Subset::All, &limits, hook)?;
+                let c =
+                    batch::validate_for(&s, &fmus, &Subset::All, output.output(), &limits, hook)?;
                 (c.total, c.output_bytes)
             } else {
                 run::check_metric_keys::<H>(&p)?;

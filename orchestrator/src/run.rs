@@ -39,6 +39,31 @@ pub enum Traces {
     None,
 }
 
+/// What a run writes besides its traces (`cosim sweep --run-files`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum RunFiles {
+    /// run.json and metrics.json in the run's folder.
+    #[default]
+    All,
+    /// Neither: the run's metrics reach only its caller (a sweep's summary.csv); with
+    /// `--traces none` the run's folder is not even created.
+    None,
+}
+
+/// Everything a run writes into its folder: its traces and its run files.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Output {
+    pub traces: Traces,
+    pub run_files: RunFiles,
+}
+
+impl Output {
+    /// Whether the run writes anything (so needs its folder).
+    pub fn writes_files(&self) -> bool {
+        self.traces != Traces::None || self.run_files != RunFiles::None
+    }
+}
+
 /// The ceilings a run or a sweep is checked against before it starts (`cosim run`, `sweep`
 /// and `check`: `--max-output-bytes`, `--max-memory-bytes`, `--max-runs`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -90,13 +115,16 @@ pub struct Estimate {
     /// Rows of results.csv (steps + 1) and values per row (time included).
     pub rows: u64,
     pub width: u64,
-    /// results.csv: the header and rows x width x [`recorder::MAX_CELL_BYTES`].
+    /// results.csv: the header and rows x width x [`recorder::MAX_CELL_BYTES`]; 0 when the
+    /// run writes no traces.
     pub results_bytes: u64,
-    /// run.json (its exact size) and metrics.json ([`METRICS_JSON_ALLOWANCE`]).
+    /// run.json (its exact size) and metrics.json ([`METRICS_JSON_ALLOWANCE`]); 0 when the run
+    /// writes no run files.
     pub files_bytes: u64,
     /// Probed values per row, kept in memory for the hook's metrics.
     pub probes: u64,
-    /// The probes' values of every row (8 bytes each) and the results buffer.
+    /// The probes' values of every row (8 bytes each) and the results buffer (one row when
+    /// the run writes no traces).
     pub memory_bytes: u64,
 }
 
@@ -115,28 +143,41 @@ fn overflow(what: &str) -> anyhow::Error {
     anyhow::anyhow!("{what} does not fit in 64 bits; the run is far too large")
 }
 
-/// The [`Estimate`] of `plan` (checked arithmetic: an error, never a wrap, when it overflows).
+/// The [`Estimate`] of `plan` writing results.csv, run.json and metrics.json (checked
+/// arithmetic: an error, never a wrap, when it overflows).
 pub fn estimate(plan: &Plan) -> Result<Estimate> {
+    estimate_for(plan, Output::default())
+}
+
+/// The [`Estimate`] of `plan` writing `output`: only what is written is counted.
+pub fn estimate_for(plan: &Plan, output: Output) -> Result<Estimate> {
     let rows = plan
         .steps
         .checked_add(1)
         .ok_or_else(|| overflow("steps + 1"))?;
     let names: Vec<String> = plan.columns.iter().map(|c| c.name.clone()).collect();
     let width = names.len() as u64 + 1;
-    let results_bytes =
-        recorder::max_bytes(&names, rows).ok_or_else(|| overflow("the size of the results"))?;
-    let run_json = serde_json::to_string_pretty(&run_json(plan)).expect("plans serialize");
-    let files_bytes = run_json.len() as u64 + 1 + METRICS_JSON_ALLOWANCE;
-    let buffer = rows
-        .checked_mul(width)
-        .map_or(recorder::MAX_PENDING_VALUES, |n| {
-            n.min(recorder::MAX_PENDING_VALUES)
-        })
-        * 8;
+    let (results_bytes, buffer_values) = match output.traces {
+        Traces::Csv => (
+            recorder::max_bytes(&names, rows).ok_or_else(|| overflow("the size of the results"))?,
+            rows.checked_mul(width)
+                .map_or(recorder::MAX_PENDING_VALUES, |n| {
+                    n.min(recorder::MAX_PENDING_VALUES)
+                }),
+        ),
+        Traces::None => (0, width),
+    };
+    let files_bytes = match output.run_files {
+        RunFiles::All => {
+            let run_json = serde_json::to_string_pretty(&run_json(plan)).expect("plans serialize");
+            run_json.len() as u64 + 1 + METRICS_JSON_ALLOWANCE
+        }
+        RunFiles::None => 0,
+    };
     let memory_bytes = (plan.probes.len() as u64)
         .checked_mul(rows)
         .and_then(|n| n.checked_mul(8))
-        .and_then(|n| n.checked_add(buffer))
+        .and_then(|n| n.checked_add(buffer_values.checked_mul(8)?))
         .ok_or_else(|| overflow("the memory of the probes"))?;
     Ok(Estimate {
         rows,
@@ -367,7 +408,24 @@ pub fn execute_traced<H: Hook>(
     traces: Traces,
     hook: &H,
 ) -> Result<RunReport<H::Metrics>> {
-    execute_full(plan, mode, out, reuse, false, traces, hook)
+    let output = Output {
+        traces,
+        run_files: RunFiles::All,
+    };
+    execute_output(plan, mode, out, reuse, output, hook)
+}
+
+/// [`execute`], writing into `out` only what `output` says (`out` is created only when
+/// something is written).
+pub fn execute_output<H: Hook>(
+    plan: &Plan,
+    mode: Mode,
+    out: &Path,
+    reuse: bool,
+    output: Output,
+    hook: &H,
+) -> Result<RunReport<H::Metrics>> {
+    execute_full(plan, mode, out, reuse, false, output, hook)
 }
 
 /// [`execute`], optionally measuring the time of every instance's steps
@@ -380,7 +438,7 @@ pub fn execute_with<H: Hook>(
     profile: bool,
     hook: &H,
 ) -> Result<RunReport<H::Metrics>> {
-    execute_full(plan, mode, out, reuse, profile, Traces::Csv, hook)
+    execute_full(plan, mode, out, reuse, profile, Output::default(), hook)
 }
 
 fn execute_full<H: Hook>(
@@ -389,18 +447,23 @@ fn execute_full<H: Hook>(
     out: &Path,
     reuse: bool,
     profile: bool,
-    traces: Traces,
+    output: Output,
     hook: &H,
 ) -> Result<RunReport<H::Metrics>> {
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    write_json(&out.join("run.json"), &run_json(plan))?;
+    if output.writes_files() {
+        std::fs::create_dir_all(out)
+            .with_context(|| format!("cannot create {}", out.display()))?;
+    }
+    if output.run_files == RunFiles::All {
+        write_json(&out.join("run.json"), &run_json(plan))?;
+    }
     crate::fmu_log::install();
     crate::fmu_log::clear();
     let wall = Instant::now();
     let mut slaves = instantiate(plan, mode, reuse)?;
     let names: Vec<String> = plan.columns.iter().map(|c| c.name.clone()).collect();
     let rows = usize::try_from(plan.steps).map_or(usize::MAX, |n| n.saturating_add(1));
-    let mut recorder = match traces {
+    let mut recorder = match output.traces {
         Traces::Csv => Recorder::create(&out.join(&plan.output), &names, rows)?,
         Traces::None => Recorder::discard(&names),
     };
@@ -456,7 +519,9 @@ fn execute_full<H: Hook>(
         .iter()
         .map(|c| check::evaluate(c, |k| times[k], |k| probes.column(k), &json))
         .collect();
-    write_json(&out.join("metrics.json"), &m)?;
+    if output.run_files == RunFiles::All {
+        write_json(&out.join("metrics.json"), &m)?;
+    }
     Ok(RunReport { metrics: m, error })
 }
 

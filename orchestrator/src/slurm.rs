@@ -10,6 +10,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use anyhow::{Context, Result, bail};
+use clap::ValueEnum;
+
+use crate::run::Output;
 
 /// What the scripts run, and with what resources.
 #[derive(Clone, Debug)]
@@ -26,6 +29,8 @@ pub struct Job {
     pub time: String,
     /// The output folder (absolute).
     pub out: PathBuf,
+    /// What each run writes (`--traces`, `--run-files` of every shard's sweep).
+    pub output: Output,
 }
 
 /// The most array tasks (Slurm's default MaxArraySize is 1001).
@@ -68,6 +73,18 @@ impl Job {
         check_time(&self.time)
     }
 
+    /// `--traces T --run-files F`, by their command-line names.
+    fn output_args(&self) -> String {
+        let name = |v: Option<clap::builder::PossibleValue>| {
+            v.map(|v| v.get_name().to_string()).unwrap_or_default()
+        };
+        format!(
+            " --traces {} --run-files {}",
+            name(self.output.traces.to_possible_value()),
+            name(self.output.run_files.to_possible_value())
+        )
+    }
+
     fn global(&self) -> String {
         self.fmu_dir
             .as_ref()
@@ -86,7 +103,7 @@ impl Job {
              #SBATCH --output={logs}/sweep-%A_%a.out\n\
              set -euo pipefail\n\
              exec {cosim}{g} sweep {scenario} --shard \"$SLURM_ARRAY_TASK_ID/{n}\" \\\n    \
-             --jobs \"${{SLURM_CPUS_PER_TASK:-{c}}}\" --out {out}/shard-\"$SLURM_ARRAY_TASK_ID\"\n",
+             --jobs \"${{SLURM_CPUS_PER_TASK:-{c}}}\"{o} --out {out}/shard-\"$SLURM_ARRAY_TASK_ID\"\n",
             n = self.shards,
             c = self.cpus_per_task,
             t = self.time,
@@ -94,6 +111,7 @@ impl Job {
             cosim = path(&self.cosim),
             g = self.global(),
             scenario = path(&self.scenario),
+            o = self.output_args(),
             out = path(&self.out),
         )
     }
@@ -178,6 +196,10 @@ mod tests {
             cpus_per_task: 4,
             time: "01:00:00".into(),
             out: "/scratch/out".into(),
+            output: Output {
+                traces: crate::run::Traces::None,
+                run_files: crate::run::RunFiles::None,
+            },
         }
     }
 
@@ -204,7 +226,9 @@ mod tests {
             "{a}"
         );
         assert!(
-            a.contains("--out '/scratch/out'/shard-\"$SLURM_ARRAY_TASK_ID\"\n"),
+            a.contains(
+                "--jobs \"${SLURM_CPUS_PER_TASK:-4}\" --traces none --run-files none --out '/scratch/out'/shard-\"$SLURM_ARRAY_TASK_ID\"\n"
+            ),
             "{a}"
         );
         let m = j.merge_script();

@@ -131,6 +131,7 @@ fn sweeps_are_validated_against_the_limits() {
         subset: Subset::All,
         mode: Mode::Fmi,
         traces: orchestrator::run::Traces::Csv,
+        run_files: orchestrator::run::RunFiles::All,
         reuse: true,
         progress: false,
     };

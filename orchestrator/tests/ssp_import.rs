@@ -215,7 +215,7 @@ fn sweep_command(scenario: &Path, out: PathBuf) -> orchestrator::cli::Command {
         runs: None,
         native: false,
         no_reuse: false,
-        traces: orchestrator::run::Traces::Csv,
+        output: Default::default(),
         limits: limits(),
     }
 }
@@ -613,6 +613,7 @@ fn parameter_sets_choose_a_run_or_become_a_sweep() {
         subset: batch::Subset::All,
         mode: run::Mode::Fmi,
         traces: run::Traces::Csv,
+        run_files: run::RunFiles::All,
         reuse: true,
         progress: false,
     };
@@ -740,6 +741,7 @@ fn the_command_line_loads_ssp_files() {
         scenario: path.clone(),
         independence: false,
         out: None,
+        output: Default::default(),
         limits: limits(),
     };
     execute(check, &Global::default(), &NoHook).unwrap();

@@ -297,6 +297,7 @@ fn execute<H: Hook<Metrics = Metrics>>(
         subset: orchestrator::batch::Subset::All,
         mode: Mode::Fmi,
         traces,
+        run_files: orchestrator::run::RunFiles::All,
         reuse: true,
         progress: opts.progress,
     };
