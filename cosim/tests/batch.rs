@@ -438,3 +438,29 @@ fn parallel_validation_reports_the_lowest_failing_run() {
     let o = cosim(&["check", scenario.to_str().unwrap()]);
     refused(&o, &["sweep run 1 (k=1.0_method=rk4)"]);
 }
+
+/// Issue 17, item 5: `--traces arrow` writes each run's results.arrow (an Arrow IPC file:
+/// the magic `ARROW1` first and last, by the format's specification) instead of
+/// results.csv; summary.csv, computed from the probes, is byte for byte the CSV sweep's.
+/// (Its values against results.csv: tests/test_arrow.py, with pyarrow.)
+#[test]
+fn arrow_traces_keep_the_summary() {
+    let dir = tempdir();
+    let scenario = checked_scenario(dir.path());
+    let csv = dir.path().join("csv");
+    sweep(&scenario, &csv, &["--jobs", "1"]);
+    let arrow = dir.path().join("arrow");
+    sweep(&scenario, &arrow, &["--jobs", "2", "--traces", "arrow"]);
+    assert_eq!(
+        std::fs::read(arrow.join("summary.csv")).unwrap(),
+        std::fs::read(csv.join("summary.csv")).unwrap()
+    );
+    let runs: Vec<_> = std::fs::read_dir(arrow.join("runs")).unwrap().collect();
+    assert_eq!(runs.len(), 6);
+    for r in runs {
+        let r = r.unwrap().path();
+        assert!(!r.join("results.csv").exists(), "{}", r.display());
+        let bytes = std::fs::read(r.join("results.arrow")).unwrap();
+        assert!(bytes.starts_with(b"ARROW1\0\0") && bytes.ends_with(b"ARROW1"));
+    }
+}

@@ -134,6 +134,20 @@ fn a_sweep_too_large_to_write_is_refused_with_its_estimate() {
         &cosim(&["check", s(&scenario), "--max-output-bytes", "1G", "--run-files", "none"]),
         &["the sweep of 1024 runs would write about"],
     );
+    // results.arrow is counted at 8 bytes a value and its framing (columnar::max_bytes), not
+    // 25: about a third of the CSV estimate, so a 3G ceiling refuses CSV traces only.
+    refused(
+        &cosim(&["check", s(&scenario), "--max-output-bytes", "3G"]),
+        &["the sweep of 1024 runs would write about"],
+    );
+    ok(&cosim(&[
+        "check",
+        s(&scenario),
+        "--max-output-bytes",
+        "3G",
+        "--traces",
+        "arrow",
+    ]));
     // --max-runs lowers the run ceiling.
     refused(
         &cosim(&["check", s(&scenario), "--max-runs", "1000"]),

@@ -77,8 +77,9 @@ impl LimitArgs {
 /// What each run of a sweep writes ([`run::Output`]): `--traces`, `--run-files`.
 #[derive(Args, Clone, Copy, Debug, Default)]
 pub struct OutputArgs {
-    /// Per-run results: `csv` writes runs/*/results.csv, `none` writes none (the summary
-    /// and metrics.json, computed from the probes in memory, are the same).
+    /// Per-run results: `csv` writes runs/*/results.csv, `arrow` runs/*/results.arrow (an
+    /// Apache Arrow IPC file of the same columns and values), `none` writes none (the
+    /// summary and metrics.json, computed from the probes in memory, are the same).
     #[arg(long, value_enum, default_value = "csv")]
     pub traces: run::Traces,
     /// Per-run files: `all` writes runs/*/run.json and metrics.json, `none` writes neither
@@ -154,6 +155,11 @@ pub enum Command {
         /// Link the models natively instead of going through the FMI C ABI.
         #[arg(long)]
         native: bool,
+        /// The results file: `csv` (results.csv, or the scenario's `output`), `arrow` (an
+        /// Apache Arrow IPC file of the same columns and values: results.arrow, or `output`
+        /// with the extension .arrow), `none` (metrics.json only).
+        #[arg(long, value_enum, default_value = "csv")]
+        traces: run::Traces,
         #[command(flatten)]
         limits: LimitArgs,
     },
@@ -366,21 +372,28 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
             scenario,
             out,
             native,
+            traces,
             limits,
         } => {
             let (s, fmus) = load(&scenario, global)?;
             let p = plan::build(&s, &fmus, &[], &hook.probes(&s, &fmus))?;
             warn(&p);
             run::check_metric_keys::<H>(&p)?;
-            limits.limits().check_run(&run::estimate(&p)?)?;
-            let mut own = vec![p.output.as_str()];
+            let output = run::Output {
+                traces,
+                ..Default::default()
+            };
+            limits.limits().check_run(&run::estimate_for(&p, output)?)?;
+            let file = traces.file_name(&p.output);
+            let mut own: Vec<&str> = file.iter().map(String::as_str).collect();
             own.extend(plan::RUN_FILES);
             run::guard_scenario(&s, &out, &own)?;
-            let report = run::execute(&p, mode(native), &out, false, hook)?;
+            let report = run::execute_traced(&p, mode(native), &out, false, traces, hook)?;
+            let shown = file.as_ref().map_or(out.join("metrics.json"), |f| out.join(f));
             if let Some(e) = report.error {
                 return Err(e.context(format!(
                     "the run stopped; the rows up to the failure are in {}",
-                    out.join(&p.output).display()
+                    shown.display()
                 )));
             }
             let m = &report.metrics;
@@ -391,7 +404,7 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
                     e.at,
                     m.rows,
                     e.at,
-                    out.join(&p.output).display()
+                    shown.display()
                 );
             }
             eprintln!(

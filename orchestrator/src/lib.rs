@@ -5,13 +5,14 @@
 //!
 //! Data flow: [`scenario`] (TOML) + [`fmu`] (import, [`description`]) -> [`plan`]
 //! (validation and resolution) -> [`master`] (the stepping loop over [`slave::Slave`]s, FMI
-//! or [`native`]) -> [`recorder`] (results.csv) and the [`hook`]'s metrics; [`run`] ties one
+//! or [`native`]) -> [`recorder`] (results.csv, or [`columnar`]'s results.arrow) and the [`hook`]'s metrics; [`run`] ties one
 //! run together, [`batch`] runs sweeps, shards and merges. See README.md for the file formats.
 
 pub mod batch;
 pub mod check;
 pub mod cli;
 pub mod clock;
+pub mod columnar;
 pub mod compat;
 pub mod description;
 pub mod description3;

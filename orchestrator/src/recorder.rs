@@ -8,13 +8,17 @@
 //! formatting and writing is measured ([`Recorder::write_seconds`]).
 //!
 //! A recorder made by [`Recorder::discard`] (`cosim sweep --traces none`) writes no file and
-//! keeps no rows: the consumer's values are the hook's probes, kept by the master.
+//! keeps no rows: the consumer's values are the hook's probes, kept by the master. One made
+//! by [`Recorder::create_arrow`] (`--traces arrow`) writes the same buffer as Arrow record
+//! batches instead of CSV lines ([`crate::columnar`]).
 
 use std::io::{BufWriter, Write};
 use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+
+use crate::columnar::ArrowWriter;
 
 /// At most this many values (32 MiB) wait in memory before they are formatted.
 pub const MAX_PENDING_VALUES: u64 = 1 << 22;
@@ -36,9 +40,29 @@ pub fn max_bytes(columns: &[String], rows: u64) -> Option<u64> {
         .checked_add(header)
 }
 
+/// Where the formatted rows go.
+enum Sink {
+    /// [`Recorder::discard`]: rows are dropped.
+    Discard,
+    Csv(BufWriter<std::fs::File>),
+    Arrow(ArrowWriter),
+}
+
+/// The file formats a [`Recorder`] writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Csv,
+    Arrow,
+}
+
+/// The rows of one record batch of results.arrow for `width` values a row: as many as the
+/// recorder's buffer holds ([`MAX_PENDING_VALUES`], at least one row).
+pub fn batch_rows(width: u64) -> u64 {
+    (MAX_PENDING_VALUES / width.max(1)).max(1)
+}
+
 pub struct Recorder {
-    /// None: [`Recorder::discard`], rows are dropped.
-    out: Option<BufWriter<std::fs::File>>,
+    out: Sink,
     /// Values per row, time included.
     width: usize,
     /// Rows not yet formatted, row-major; never grows beyond its initial capacity.
@@ -52,23 +76,42 @@ pub struct Recorder {
 impl Recorder {
     /// Creates `path` with the header, and a buffer for `rows` rows (up to 32 MiB).
     pub fn create(path: &Path, columns: &[String], rows: usize) -> Result<Recorder> {
-        Self::with_limit(path, columns, rows, MAX_PENDING_VALUES as usize)
+        Self::with_limit(Format::Csv, path, columns, rows, MAX_PENDING_VALUES as usize)
     }
 
-    /// [`Recorder::create`] with at most `limit` values (at least one row) kept in memory.
-    fn with_limit(path: &Path, columns: &[String], rows: usize, limit: usize) -> Result<Recorder> {
+    /// Creates `path` as results.arrow ([`crate::columnar`]) with the same buffer as
+    /// [`Recorder::create`]: one record batch per buffer.
+    pub fn create_arrow(path: &Path, columns: &[String], rows: usize) -> Result<Recorder> {
+        Self::with_limit(Format::Arrow, path, columns, rows, MAX_PENDING_VALUES as usize)
+    }
+
+    /// A recorder writing `format` with at most `limit` values (at least one row) kept in
+    /// memory.
+    fn with_limit(
+        format: Format,
+        path: &Path,
+        columns: &[String],
+        rows: usize,
+        limit: usize,
+    ) -> Result<Recorder> {
         let started = Instant::now();
-        let file = std::fs::File::create(path)
-            .with_context(|| format!("cannot create {}", path.display()))?;
-        let mut out = BufWriter::with_capacity(1 << 16, file);
-        let mut header = String::from("\"time\"");
-        for c in columns {
-            header.push_str(",\"");
-            header.push_str(c);
-            header.push('"');
-        }
-        header.push('\n');
-        out.write_all(header.as_bytes())?;
+        let out = match format {
+            Format::Csv => {
+                let file = std::fs::File::create(path)
+                    .with_context(|| format!("cannot create {}", path.display()))?;
+                let mut out = BufWriter::with_capacity(1 << 16, file);
+                let mut header = String::from("\"time\"");
+                for c in columns {
+                    header.push_str(",\"");
+                    header.push_str(c);
+                    header.push('"');
+                }
+                header.push('\n');
+                out.write_all(header.as_bytes())?;
+                Sink::Csv(out)
+            }
+            Format::Arrow => Sink::Arrow(ArrowWriter::create(path, columns)?),
+        };
         let width = columns.len() + 1;
         let capacity = rows.max(1).saturating_mul(width).min(limit.max(width));
         // Touched once here, so that its page faults are not taken in the stepping loop.
@@ -76,7 +119,7 @@ impl Recorder {
         pending.resize(capacity, 0.0);
         pending.clear();
         Ok(Recorder {
-            out: Some(out),
+            out,
             width,
             pending,
             write_seconds: started.elapsed().as_secs_f64(),
@@ -91,7 +134,7 @@ impl Recorder {
     pub fn discard(columns: &[String]) -> Recorder {
         let width = columns.len() + 1;
         Recorder {
-            out: None,
+            out: Sink::Discard,
             width,
             pending: Vec::with_capacity(width),
             write_seconds: 0.0,
@@ -112,14 +155,16 @@ impl Recorder {
         Ok(())
     }
 
-    /// Formats and writes every kept row, and flushes the file.
+    /// Formats and writes every kept row, and flushes the file (an Arrow file gets its
+    /// footer).
     pub fn finish(&mut self) -> Result<()> {
         self.format_pending()?;
-        let Some(out) = &mut self.out else {
-            return Ok(());
-        };
         let started = Instant::now();
-        let r = out.flush().context("writing results");
+        let r = match &mut self.out {
+            Sink::Discard => return Ok(()),
+            Sink::Csv(out) => out.flush().context("writing results"),
+            Sink::Arrow(out) => out.finish(),
+        };
         self.write_seconds += started.elapsed().as_secs_f64();
         r
     }
@@ -130,9 +175,19 @@ impl Recorder {
     }
 
     fn format_pending(&mut self) -> Result<()> {
-        let Some(out) = &mut self.out else {
-            self.pending.clear();
-            return Ok(());
+        let out = match &mut self.out {
+            Sink::Discard => {
+                self.pending.clear();
+                return Ok(());
+            }
+            Sink::Arrow(out) => {
+                let started = Instant::now();
+                let r = out.write_rows(&self.pending, self.width);
+                self.pending.clear();
+                self.write_seconds += started.elapsed().as_secs_f64();
+                return r;
+            }
+            Sink::Csv(out) => out,
         };
         let started = Instant::now();
         let mut result = Ok(());
@@ -188,12 +243,15 @@ mod tests {
     fn record(dir: &Path, name: &str, limit: usize) -> String {
         let path = dir.join(name);
         let columns = ["a.x".to_string(), "a.n".to_string()];
-        let mut r = Recorder::with_limit(&path, &columns, ROWS.len(), limit).unwrap();
+        let mut r = Recorder::with_limit(Format::Csv, &path, &columns, ROWS.len(), limit).unwrap();
         for row in &ROWS {
             r.row(row[0], &row[1..]).unwrap();
         }
         // A buffer of fewer than 4 rows was formatted during the run: the file has rows.
-        r.out.as_mut().unwrap().flush().unwrap();
+        let Sink::Csv(out) = &mut r.out else {
+            unreachable!("a CSV recorder")
+        };
+        out.flush().unwrap();
         let lines = std::fs::read_to_string(&path).unwrap().lines().count();
         assert_eq!(lines > 1, limit < 4 * 3, "{lines} lines with limit {limit}");
         r.finish().unwrap();
@@ -237,6 +295,44 @@ mod tests {
         assert!(r.pending.capacity() < 2 * 3);
         r.finish().unwrap();
         assert_eq!(r.write_seconds(), 0.0);
+    }
+
+    /// An Arrow recorder writes the rows it was given, bit for bit (NaN, -0.0 and infinities
+    /// too), whatever its buffer (one batch per buffer), read back with arrow-ipc's reader;
+    /// dropped without `finish` (an early return) it still writes its rows and footer.
+    #[test]
+    fn an_arrow_recorder_keeps_every_value() {
+        let dir = tempfile::tempdir().unwrap();
+        let columns = ["a.x".to_string(), "a.n".to_string()];
+        let want: Vec<u64> = ROWS.iter().flatten().map(|v| v.to_bits()).collect();
+        for (limit, batches) in [(usize::MAX, 1), (3, 4), (7, 2)] {
+            let path = dir.path().join(format!("r{limit}.arrow"));
+            let mut r =
+                Recorder::with_limit(Format::Arrow, &path, &columns, ROWS.len(), limit).unwrap();
+            for row in &ROWS {
+                r.row(row[0], &row[1..]).unwrap();
+            }
+            drop(r);
+            let file = std::fs::File::open(&path).unwrap();
+            let reader = arrow_ipc::reader::FileReader::try_new(file, None).unwrap();
+            let mut got = Vec::new();
+            let mut n = 0;
+            for batch in reader {
+                let batch = batch.unwrap();
+                n += 1;
+                for i in 0..batch.num_rows() {
+                    for c in batch.columns() {
+                        let c = c
+                            .as_any()
+                            .downcast_ref::<arrow_array::Float64Array>()
+                            .unwrap();
+                        got.push(c.value(i).to_bits());
+                    }
+                }
+            }
+            assert_eq!(got, want, "limit {limit}");
+            assert_eq!(n, batches, "limit {limit}");
+        }
     }
 
     /// A recorder dropped without `finish` (an early return) still writes its rows.

@@ -34,6 +34,9 @@ pub enum Traces {
     /// results.csv ([`crate::recorder`]), as `cosim run` writes it.
     #[default]
     Csv,
+    /// results.arrow, an Apache Arrow IPC file of the same columns and values
+    /// ([`crate::columnar`]; the scenario's `output` with the extension `.arrow`).
+    Arrow,
     /// No results file: only run.json and metrics.json, whose hook metrics and checks come
     /// from the probes kept in memory (the same values as with `csv`).
     None,
@@ -55,6 +58,23 @@ pub enum RunFiles {
 pub struct Output {
     pub traces: Traces,
     pub run_files: RunFiles,
+}
+
+impl Traces {
+    /// The file the traces go to, for the scenario's `output` (e.g. results.csv): that name,
+    /// the name with the extension `.arrow`, or none.
+    pub fn file_name(&self, output: &str) -> Option<String> {
+        match self {
+            Traces::Csv => Some(output.to_string()),
+            Traces::Arrow => Some(
+                Path::new(output)
+                    .with_extension("arrow")
+                    .to_string_lossy()
+                    .into_owned(),
+            ),
+            Traces::None => None,
+        }
+    }
 }
 
 impl Output {
@@ -115,8 +135,8 @@ pub struct Estimate {
     /// Rows of results.csv (steps + 1) and values per row (time included).
     pub rows: u64,
     pub width: u64,
-    /// results.csv: the header and rows x width x [`recorder::MAX_CELL_BYTES`]; 0 when the
-    /// run writes no traces.
+    /// results.csv: the header and rows x width x [`recorder::MAX_CELL_BYTES`]; results.arrow:
+    /// [`crate::columnar::max_bytes`]; 0 when the run writes no traces.
     pub results_bytes: u64,
     /// run.json (its exact size) and metrics.json ([`METRICS_JSON_ALLOWANCE`]); 0 when the run
     /// writes no run files.
@@ -124,7 +144,8 @@ pub struct Estimate {
     /// Probed values per row, kept in memory for the hook's metrics.
     pub probes: u64,
     /// The probes' values of every row (8 bytes each) and the results buffer (one row when
-    /// the run writes no traces).
+    /// the run writes no traces; twice the buffer for Arrow, which transposes it into
+    /// columns).
     pub memory_bytes: u64,
 }
 
@@ -157,16 +178,21 @@ pub fn estimate_for(plan: &Plan, output: Output) -> Result<Estimate> {
         .ok_or_else(|| overflow("steps + 1"))?;
     let names: Vec<String> = plan.columns.iter().map(|c| c.name.clone()).collect();
     let width = names.len() as u64 + 1;
+    let buffer = rows
+        .checked_mul(width)
+        .map_or(recorder::MAX_PENDING_VALUES, |n| {
+            n.min(recorder::MAX_PENDING_VALUES)
+        });
     let (results_bytes, buffer_values) = match output.traces {
-        Traces::Csv => (
-            recorder::max_bytes(&names, rows).ok_or_else(|| overflow("the size of the results"))?,
-            rows.checked_mul(width)
-                .map_or(recorder::MAX_PENDING_VALUES, |n| {
-                    n.min(recorder::MAX_PENDING_VALUES)
-                }),
+        Traces::Csv => (recorder::max_bytes(&names, rows), Some(buffer)),
+        Traces::Arrow => (
+            crate::columnar::max_bytes(&names, rows, recorder::batch_rows(width)),
+            buffer.checked_mul(2),
         ),
-        Traces::None => (0, width),
+        Traces::None => (Some(0), Some(width)),
     };
+    let results_bytes = results_bytes.ok_or_else(|| overflow("the size of the results"))?;
+    let buffer_values = buffer_values.ok_or_else(|| overflow("the results buffer"))?;
     let files_bytes = match output.run_files {
         RunFiles::All => {
             let run_json = serde_json::to_string_pretty(&run_json(plan)).expect("plans serialize");
@@ -278,7 +304,7 @@ pub fn run_json(plan: &Plan) -> Json {
 
 /// metrics.json of a run. Timings (s): `wall_time` (instantiation to metrics, everything),
 /// `loop_time` (the stepping loop: exchange, sources, recording into memory, the FMUs'
-/// steps), `write_time` (formatting and writing results.csv, after the loop);
+/// steps), `write_time` (formatting and writing results.csv or results.arrow, after the loop);
 /// `real_time_factor` = (stop - start) / loop_time (the co-simulation's),
 /// `wall_real_time_factor` = (stop - start) / wall_time (the whole run's), `steps_per_second`
 /// = steps / loop_time; each `null` when not finite.
@@ -463,9 +489,11 @@ fn execute_full<H: Hook>(
     let mut slaves = instantiate(plan, mode, reuse)?;
     let names: Vec<String> = plan.columns.iter().map(|c| c.name.clone()).collect();
     let rows = usize::try_from(plan.steps).map_or(usize::MAX, |n| n.saturating_add(1));
-    let mut recorder = match output.traces {
-        Traces::Csv => Recorder::create(&out.join(&plan.output), &names, rows)?,
-        Traces::None => Recorder::discard(&names),
+    let file = output.traces.file_name(&plan.output).map(|f| out.join(f));
+    let mut recorder = match (output.traces, &file) {
+        (Traces::Csv, Some(path)) => Recorder::create(path, &names, rows)?,
+        (Traces::Arrow, Some(path)) => Recorder::create_arrow(path, &names, rows)?,
+        _ => Recorder::discard(&names),
     };
     let result = master::simulate(plan, &mut slaves, &mut recorder, profile);
     // The rows kept so far are written whether or not the run completed.

@@ -345,6 +345,7 @@ fn a_scenario_becomes_a_schema_valid_archive() {
         scenario: scenario.clone(),
         out: run.clone(),
         native: false,
+        traces: Default::default(),
         limits: cli::LimitArgs {
             max_output_bytes: 1 << 30,
             max_memory_bytes: 1 << 30,

@@ -725,6 +725,7 @@ fn the_command_line_loads_ssp_files() {
             scenario: scenario.to_path_buf(),
             out: dir.path().join(out),
             native: false,
+            traces: Default::default(),
             limits: limits(),
         };
         execute(command, &global, &NoHook).map_err(|e| format!("{e:#}"))
@@ -834,6 +835,7 @@ fn the_exporters_archives_run_as_their_toml_scenarios() {
             scenario: scenario.clone(),
             out: dir.path().join(out),
             native: false,
+            traces: Default::default(),
             limits: limits(),
         });
     }
