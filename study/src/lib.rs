@@ -297,7 +297,11 @@ fn execute<H: Hook<Metrics = Metrics>>(
         subset: orchestrator::batch::Subset::All,
         mode: Mode::Fmi,
         traces,
-        run_files: orchestrator::run::RunFiles::All,
+        // The tuning sweeps (no traces) are consumed from memory: no run.json/metrics.json.
+        run_files: match traces {
+            run::Traces::None => run::RunFiles::None,
+            _ => run::RunFiles::All,
+        },
         reuse: true,
         progress: opts.progress,
     };
