@@ -215,7 +215,7 @@ fn sweep_command(scenario: &Path, out: PathBuf) -> orchestrator::cli::Command {
         runs: None,
         native: false,
         no_reuse: false,
-        traces: orchestrator::run::Traces::Csv,
+        output: Default::default(),
         limits: limits(),
     }
 }
@@ -613,6 +613,7 @@ fn parameter_sets_choose_a_run_or_become_a_sweep() {
         subset: batch::Subset::All,
         mode: run::Mode::Fmi,
         traces: run::Traces::Csv,
+        run_files: run::RunFiles::All,
         reuse: true,
         progress: false,
     };
@@ -724,6 +725,7 @@ fn the_command_line_loads_ssp_files() {
             scenario: scenario.to_path_buf(),
             out: dir.path().join(out),
             native: false,
+            traces: Default::default(),
             limits: limits(),
         };
         execute(command, &global, &NoHook).map_err(|e| format!("{e:#}"))
@@ -740,6 +742,7 @@ fn the_command_line_loads_ssp_files() {
         scenario: path.clone(),
         independence: false,
         out: None,
+        output: Default::default(),
         limits: limits(),
     };
     execute(check, &Global::default(), &NoHook).unwrap();
@@ -832,6 +835,7 @@ fn the_exporters_archives_run_as_their_toml_scenarios() {
             scenario: scenario.clone(),
             out: dir.path().join(out),
             native: false,
+            traces: Default::default(),
             limits: limits(),
         });
     }
