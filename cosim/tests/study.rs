@@ -127,14 +127,22 @@ fn quick_study_has_the_summary_shape_and_the_papers_claims() {
     );
 
     // The tuning study (section 3.2.1): one entry per reading of eqs. 18-20 over the quick
-    // sweep's 3 inertias, 4 switching phases and 9 periods (ratio sqrt 2); each with eq. 17's
-    // fit (a inside its 95 % interval, R^2 at most 1), its verdict by the rule of the issue
-    // (0.68 inside the interval: reproduced; outside with R^2 >= 0.5: contradicted; else not
-    // identifiable), and the stability check recomputed here from the optima it reports:
-    // the largest move of delta_opt between all and half the phases, and between the full and
-    // the halved grid, in grid steps |ln(d1 / d2)| / ln(sqrt 2); stable when both are <= 1.
+    // sweep's 3 inertias, 8 switching phases and 9 periods (ratio sqrt 2), and the second
+    // stage's runs (refined windows, 4 steps per coarse interval, and the other coarse minima,
+    // with 16 phases); each with eq. 17's fit (a inside its 95 % interval, R^2 at most 1), its
+    // verdict by the rule of the issue (0.68 inside the interval: reproduced; outside with
+    // R^2 >= 0.5: contradicted; else not identifiable), and the stability of delta_opt as
+    // issue 15's item 2 defines it, recomputed here from the optima side by side: doubling the
+    // phases (8 -> 16) or the grid density (every other window point -> all) moves no
+    // delta_opt by more than one step of the refined grid, |ln(d1 / d2)| / ln(step ratio),
+    // the ratio being sqrt(2)^(1/4) by the grid's construction (the window's own ratio).
     let tu = &s.tuning;
-    assert_eq!((tu.phases, tu.deltas), (4, 9));
+    assert_eq!(
+        (tu.phases, tu.phases_refined, tu.deltas, tu.refine),
+        (8, 16, 9, 4)
+    );
+    assert!(tu.refined_runs > 0, "{tu:?}");
+    let ratio = 2f64.sqrt().powf(0.25);
     let names: Vec<&str> = tu.readings.keys().map(String::as_str).collect();
     assert_eq!(names, ["current", "literal", "nominal"]);
     for (name, r) in &tu.readings {
@@ -150,38 +158,44 @@ fn quick_study_has_the_summary_shape_and_the_papers_claims() {
             "contradicted"
         };
         assert_eq!(r.verdict, expected, "{name}: {r:?}");
-        let shift = |other: &[study::report::Optimum]| {
-            r.delta_opt
-                .iter()
-                .zip(other)
-                .map(|(a, b)| {
-                    assert_eq!(a.m, b.m);
-                    (a.delta_opt / b.delta_opt).ln().abs() / 2f64.sqrt().ln()
-                })
-                .fold(0.0, f64::max)
-        };
-        let steps = [
-            shift(&r.delta_opt_half_phases),
-            shift(&r.delta_opt_half_grid),
-        ];
-        let reported = [r.shift_phases_steps.unwrap(), r.shift_grid_steps.unwrap()];
-        for (a, b) in steps.iter().zip(reported) {
-            assert!(
-                (a - b).abs() < 1e-6 * b.max(1.0),
-                "{name}: {steps:?} vs {reported:?}"
+        assert_eq!(r.optima.len(), 3, "{name}");
+        let (mut phases, mut grid) = (0.0f64, 0.0f64);
+        for (o, d) in r.optima.iter().zip(&r.delta_opt) {
+            let steps = |x: f64, y: f64| (x / y).ln().abs() / o.ratio.ln();
+            assert_eq!((o.m, o.doubled), (d.m, d.delta_opt), "{name}");
+            // (The quick grid's periods are sqrt(2)^k rounded to 4 digits.)
+            assert!((o.ratio / ratio - 1.0).abs() < 1e-4, "{name}: {o:?}");
+            let (p, g) = (
+                steps(o.doubled, o.n_phases),
+                steps(o.doubled, o.half_density),
             );
+            assert!(
+                (p - o.shift_phases).abs() < 1e-6 && (g - o.shift_grid).abs() < 1e-6,
+                "{name}: {o:?}"
+            );
+            assert!(
+                p <= 1.0 && g <= 1.0,
+                "{name}, m = {}: delta_opt moves by {p:.2} steps (8 -> 16 phases) and {g:.2} (half -> full density): {o:?}",
+                o.m
+            );
+            (phases, grid) = (phases.max(p), grid.max(g));
         }
-        assert_eq!(r.stable, steps.iter().all(|&x| x <= 1.0), "{name}");
+        let reported = [r.shift_phases_steps.unwrap(), r.shift_grid_steps.unwrap()];
+        assert!(
+            (reported[0] - phases).abs() < 1e-6 && (reported[1] - grid).abs() < 1e-6,
+            "{name}: {reported:?}"
+        );
+        assert!(r.stable, "{name}");
     }
     // Eq. 20's literal reference is the hybrid at (m0, delta0) itself: its cost vanishes at
-    // delta0 for m = m0, so the optimum there is delta0 to within one grid step.
+    // delta0 for m = m0, so the optimum there is delta0 to within one refined grid step.
     let at_m0 = tu.readings["literal"]
         .delta_opt
         .iter()
         .find(|o| o.m == 1.0)
         .unwrap();
     assert!(
-        (at_m0.delta_opt / 0.02).ln().abs() <= 2f64.sqrt().ln(),
+        (at_m0.delta_opt / 0.02).ln().abs() <= ratio.ln(),
         "{at_m0:?}"
     );
     // The literal reading fixes delta0 (delta(m0) = delta0 by construction).

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use super::figures::{self, Drawn};
 use super::metrics::Z;
+use super::refine::{self, Costs, Grids, Refined, key, unkey};
 use super::trace::Trace;
 use super::tuning::{self, PowerLaw};
 use super::{Experiment, RunOutcome, TuningSpec};
@@ -193,20 +194,20 @@ pub fn verdict(fit: Option<&PowerLaw>, a_paper: f64) -> &'static str {
 /// One reading of the tuning study.
 pub(super) struct Reading {
     pub(super) name: &'static str,
-    /// delta_opt per inertia: the minimiser of eq. 21's sum of the phase-averaged costs.
+    /// delta_opt per inertia with its stability check ([`refine`]): `doubled` is delta_opt.
+    pub(super) refined: Vec<Refined>,
+    /// (m, delta_opt) per inertia, what eq. 17 is fitted to.
     pub(super) optimum: Vec<(f64, f64)>,
-    /// The same from every other phase, and from every other period of the grid.
-    pub(super) optimum_half_phases: Vec<(f64, f64)>,
-    pub(super) optimum_half_grid: Vec<(f64, f64)>,
-    /// The largest move of delta_opt between the full and each halved set, in steps of the
-    /// full grid (None when the halved set is empty).
+    /// The largest moves of delta_opt over the inertias when the phases are halved and when
+    /// the grid density is, in steps of the refined grid (None without an inertia).
     pub(super) shift_phases: Option<f64>,
     pub(super) shift_grid: Option<f64>,
     /// Eq. 17 fitted to `optimum` (delta0 fixed for the literal reading).
     pub(super) fit: Option<PowerLaw>,
     /// How many optima sit at an end of the realisable periods of the grid (the grid bounds
-    /// them, not the cost).
+    /// them, not the cost), and how many outside their refined window.
     pub(super) at_edge: usize,
+    pub(super) outside_window: usize,
     pub(super) verdict: &'static str,
 }
 
@@ -214,92 +215,14 @@ pub(super) struct Reading {
 #[derive(Default)]
 pub(super) struct Tuning {
     pub(super) readings: Vec<Reading>,
-    /// Phases averaged and periods in the grid.
+    /// Phases averaged in the first stage (N) and the second (2N), periods in the coarse
+    /// grid, steps per coarse interval in the refined one, runs of the second stage.
     pub(super) phases: usize,
+    pub(super) phases_refined: usize,
     pub(super) deltas: usize,
+    pub(super) splits: usize,
+    pub(super) refined_runs: usize,
     pub(super) drawn: Vec<Drawn>,
-}
-
-/// Quantised key of a swept value.
-fn key(x: f64) -> i64 {
-    (x * 1e9).round() as i64
-}
-
-fn unkey(k: i64) -> f64 {
-    k as f64 / 1e9
-}
-
-/// Costs of one reading: m -> (K, n) -> delta -> [(phase, J)].
-type Costs = BTreeMap<i64, BTreeMap<(i64, i64), BTreeMap<i64, Vec<(i64, f64)>>>>;
-
-/// Whether a period can be realised at the controller's tick h with duty cycle n: both phases
-/// last at least one tick, min(n, 1 - n) delta >= h (switch instants fall on ticks, so a
-/// shorter phase is rounded to a tick or skipped: at h = 1 ms and delta = 2 ms, n = 0.75 never
-/// enters admittance and n = 0.25 runs at n = 0.5).
-pub fn realisable(h: f64, n: f64, delta: f64) -> bool {
-    n.min(1.0 - n) * delta >= h * (1.0 - 1e-9)
-}
-
-/// delta_opt per inertia of one reading from eq. 21's sum over the (K, n) groups of the
-/// costs averaged over the phases `phases` (None: all), on the periods `deltas` (keys) that
-/// every group can realise at tick `h` ([`realisable`]); and how many of them sit at an end
-/// of those periods.
-fn optima(
-    costs: &Costs,
-    deltas: &[i64],
-    phases: Option<&[i64]>,
-    h: f64,
-) -> (Vec<(f64, f64)>, usize) {
-    let grid: Vec<f64> = deltas.iter().map(|&d| unkey(d)).collect();
-    let (mut out, mut at_edge) = (Vec::new(), 0);
-    for (&m, groups) in costs {
-        let curves: Vec<Vec<f64>> = groups
-            .iter()
-            .map(|(&(_, n), by_delta)| {
-                deltas
-                    .iter()
-                    .map(|d| {
-                        if !realisable(h, unkey(n), unkey(*d)) {
-                            return f64::NAN;
-                        }
-                        let js: Vec<f64> = by_delta
-                            .get(d)
-                            .into_iter()
-                            .flatten()
-                            .filter(|(ph, _)| phases.is_none_or(|p| p.contains(ph)))
-                            .map(|p| p.1)
-                            .collect();
-                        if js.is_empty() {
-                            f64::NAN
-                        } else {
-                            js.iter().sum::<f64>() / js.len() as f64
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let sum = tuning::normalised_sum(&curves);
-        if let Some(d) = tuning::argmin(&grid, &sum) {
-            let finite: Vec<f64> = (0..grid.len())
-                .filter(|&i| sum[i].is_finite())
-                .map(|i| grid[i])
-                .collect();
-            at_edge += usize::from(finite.first() == Some(&d) || finite.last() == Some(&d));
-            out.push((unkey(m), d));
-        }
-    }
-    (out, at_edge)
-}
-
-/// The largest move between two optima lists (same inertias), in steps of ratio `ratio`.
-fn largest_shift(ratio: f64, a: &[(f64, f64)], b: &[(f64, f64)]) -> Option<f64> {
-    a.iter()
-        .filter_map(|&(m, d)| {
-            b.iter()
-                .find(|p| key(p.0) == key(m))
-                .map(|p| tuning::grid_steps(ratio, d, p.1))
-        })
-        .reduce(f64::max)
 }
 
 /// The response of eq. 19 of a tuning run: the series its hook kept in memory
@@ -314,29 +237,30 @@ fn response(t: &TuningSpec, r: &RunOutcome) -> Result<Vec<f64>> {
     Ok(tr.col(&t.response)?.to_vec())
 }
 
-/// Eqs. 18-21 over the tuning sweeps: the costs of eq. 19 per run and reading (phase by phase
-/// in `tuning_cost.csv`), their mean over the phases, eq. 21's normalised sum over
-/// environments and duty cycles, its minimiser per inertia (`tuning_optimum.csv`), the
-/// stability of the minimiser against half the phases and half the grid, eq. 17's fit with
-/// its 95 % interval and the verdict per reading; Figs. 7-9.
-pub(super) fn tuning_study(
+/// The swept value `k` of a tuning run.
+fn need(r: &RunOutcome, k: &str) -> Result<f64> {
+    r.value(k)
+        .with_context(|| format!("tuning run {}: no swept `{k}`", r.name))
+}
+
+/// The switching phase of a tuning run (0 when the study sweeps none).
+fn phase_of(t: &TuningSpec, r: &RunOutcome) -> Result<f64> {
+    match &t.phase {
+        Some(p) => need(r, p),
+        None => Ok(0.0),
+    }
+}
+
+/// The costs of eq. 19 per reading of every run of `runs` (failed runs: NaN), and their rows
+/// of `tuning_cost.csv`: against the pure runs of `pure` (eq. 18, by m, K and n in {0, 1}),
+/// and against the runs of `runs` at (m0, delta0), by K, n and phase (eq. 20 literally).
+fn costs_of(
     t: &TuningSpec,
-    hybrid: &Experiment,
     pure: &Experiment,
-    out: &Path,
-) -> Result<Tuning> {
+    runs: &[&RunOutcome],
+    h: f64,
+) -> Result<([Costs; 3], String)> {
     let response = |r: &RunOutcome| response(t, r);
-    let need = |r: &RunOutcome, k: &str| {
-        r.value(k)
-            .with_context(|| format!("tuning run {}: no swept `{k}`", r.name))
-    };
-    let phase_of = |r: &RunOutcome| -> Result<f64> {
-        match &t.phase {
-            Some(p) => need(r, p),
-            None => Ok(0.0),
-        }
-    };
-    // Pure responses by (m, K, n in {0, 1}).
     let mut pures: BTreeMap<(i64, i64, i64), Vec<f64>> = BTreeMap::new();
     for r in pure.runs.iter().filter(|r| r.ok) {
         pures.insert(
@@ -353,28 +277,26 @@ pub(super) fn tuning_study(
             format!("no pure run (m = {m}, K = {k}, n = {n}) for the tuning study")
         })
     };
-    // Eq. 20's literal references: the hybrid runs at (m0, delta0), by (K, n, phase).
     let mut nominal: BTreeMap<(i64, i64, i64), Vec<f64>> = BTreeMap::new();
-    for r in hybrid.runs.iter().filter(|r| r.ok) {
+    for r in runs.iter().filter(|r| r.ok) {
         if key(need(r, &t.mass)?) == key(t.m0) && key(need(r, &t.period)?) == key(t.delta0) {
             let k = (
                 key(need(r, &t.stiffness)?),
                 key(need(r, &t.duty)?),
-                key(phase_of(r)?),
+                key(phase_of(t, r)?),
             );
             nominal.insert(k, response(r)?);
         }
     }
-    let h = hybrid.scenario.step;
     let mut costs: [Costs; 3] = Default::default();
-    let mut csv = String::from("K,n,m,delta,phase,J_current,J_nominal,J_literal\n");
-    for r in &hybrid.runs {
+    let mut csv = String::new();
+    for r in runs {
         let (m, k, n, d, ph) = (
             need(r, &t.mass)?,
             need(r, &t.stiffness)?,
             need(r, &t.duty)?,
             need(r, &t.period)?,
-            phase_of(r)?,
+            phase_of(t, r)?,
         );
         let j = if r.ok {
             let p = response(r)?;
@@ -400,80 +322,178 @@ pub(super) fn tuning_study(
                 .push((key(ph), j));
         }
     }
-    std::fs::write(out.join("tuning_cost.csv"), csv).context("cannot write tuning_cost.csv")?;
+    Ok((costs, csv))
+}
 
-    // The grid and the phases, and their halves for the stability check.
-    let mut deltas: Vec<i64> = costs[0]
-        .values()
-        .flat_map(|g| g.values().flat_map(|b| b.keys().copied()))
-        .collect();
-    deltas.sort_unstable();
-    deltas.dedup();
-    let mut phases: Vec<i64> = costs[0]
-        .values()
-        .flat_map(|g| g.values().flat_map(|b| b.values().flatten().map(|p| p.0)))
-        .collect();
-    phases.sort_unstable();
-    phases.dedup();
-    let every_other = |v: &[i64]| v.iter().step_by(2).copied().collect::<Vec<_>>();
-    let (half_phases, half_grid) = (every_other(&phases), every_other(&deltas));
-    let ratio = match (deltas.first(), deltas.last()) {
-        (Some(&lo), Some(&hi)) if deltas.len() > 1 => {
-            (unkey(hi) / unkey(lo)).powf(1.0 / (deltas.len() - 1) as f64)
-        }
-        _ => f64::NAN,
+/// The search's grids ([`refine::Grids`]): the periods and phases of the first stage's
+/// hybrid sweep, the doubled phases, and `t.refine` steps per coarse interval.
+fn grids(t: &TuningSpec, hybrid: &Experiment) -> Result<Grids> {
+    let (mut coarse, mut phases) = (Vec::new(), Vec::new());
+    for r in &hybrid.runs {
+        coarse.push(key(need(r, &t.period)?));
+        phases.push(key(phase_of(t, r)?));
+    }
+    for v in [&mut coarse, &mut phases] {
+        v.sort_unstable();
+        v.dedup();
+    }
+    let doubled = tuning::doubled_phases(&phases.iter().map(|&p| unkey(p)).collect::<Vec<_>>())
+        .with_context(|| {
+            format!(
+                "the tuning sweep's phases {:?} are not k / N (k = 0..N): the second stage cannot double them",
+                phases.iter().map(|&p| unkey(p)).collect::<Vec<_>>()
+            )
+        })?;
+    Ok(Grids {
+        coarse,
+        phases,
+        doubled: doubled.into_iter().map(key).collect(),
+        splits: t.refine,
+        h: hybrid.scenario.step,
+    })
+}
+
+/// The tuning study's second stage ([`refine`]), chosen from the first stage's costs: for
+/// every reading and inertia, the refined window around the provisional optimum and the
+/// coarse grid's other local minima with 2N phases, and eq. 20's references (m0, delta0)
+/// at the new phases; as a `design = "list"` sweep of the hybrid scenario (None: nothing to
+/// add).
+pub(super) fn refinement(
+    t: &TuningSpec,
+    hybrid: &Experiment,
+    pure: &Experiment,
+) -> Result<Option<toml::Table>> {
+    let Some(phase) = &t.phase else {
+        anyhow::bail!(
+            "the tuning study's second stage doubles the switching phases: [tuning] needs `phase`"
+        );
     };
+    let g = grids(t, hybrid)?;
+    let runs: Vec<&RunOutcome> = hybrid.runs.iter().collect();
+    let (costs, _) = costs_of(t, pure, &runs, g.h)?;
+    // (m, (K, n), delta, phase) of every run to add.
+    let mut add = std::collections::BTreeSet::new();
+    for c in &costs {
+        for plan in refine::plans(c, &g) {
+            for (group, d, p) in refine::missing(&plan, &c[&plan.m], &g) {
+                add.insert((plan.m, group, d, p));
+            }
+        }
+    }
+    if let Some(groups) = costs[0].get(&key(t.m0)) {
+        for (&group, by_delta) in groups {
+            let have = by_delta.get(&key(t.delta0)).map_or(&[][..], Vec::as_slice);
+            for &p in &g.doubled {
+                if !have.iter().any(|(ph, _)| *ph == p) {
+                    add.insert((key(t.m0), group, key(t.delta0), p));
+                }
+            }
+        }
+    }
+    if add.is_empty() {
+        return Ok(None);
+    }
+    let runs: Vec<toml::Value> = add
+        .into_iter()
+        .map(|(m, (k, n), d, p)| {
+            let mut run = toml::Table::new();
+            for (name, v) in [
+                (&t.mass, m),
+                (&t.stiffness, k),
+                (&t.duty, n),
+                (phase, p),
+                (&t.period, d),
+            ] {
+                run.insert(name.clone(), toml::Value::Float(unkey(v)));
+            }
+            toml::Value::Table(run)
+        })
+        .collect();
+    let mut sweep = toml::Table::new();
+    sweep.insert("design".into(), "list".into());
+    sweep.insert("runs".into(), toml::Value::Array(runs));
+    Ok(Some(sweep))
+}
+
+/// Eqs. 18-21 over the tuning sweeps: the costs of eq. 19 per run and reading (phase by phase
+/// in `tuning_cost.csv`), eq. 21's normalised sum over environments and duty cycles of the
+/// phase-averaged costs, delta_opt per inertia by the two-stage search of [`refine`] over the
+/// first stage's runs (`hybrid`) and the second's (`refined`) with its stability check
+/// (`tuning_optimum.csv`), eq. 17's fit with its 95 % interval and the verdict per reading;
+/// Figs. 7-9.
+pub(super) fn tuning_study(
+    t: &TuningSpec,
+    hybrid: &Experiment,
+    refined: Option<&Experiment>,
+    pure: &Experiment,
+    out: &Path,
+) -> Result<Tuning> {
+    let g = grids(t, hybrid)?;
+    let runs: Vec<&RunOutcome> = hybrid
+        .runs
+        .iter()
+        .chain(refined.into_iter().flat_map(|e| &e.runs))
+        .collect();
+    let (costs, rows) = costs_of(t, pure, &runs, g.h)?;
+    std::fs::write(
+        out.join("tuning_cost.csv"),
+        format!("K,n,m,delta,phase,J_current,J_nominal,J_literal\n{rows}"),
+    )
+    .context("cannot write tuning_cost.csv")?;
 
     let mut readings = Vec::new();
-    let mut optimum_csv =
-        String::from("reading,m,delta_opt,delta_opt_half_phases,delta_opt_half_grid\n");
+    let mut optimum_csv = String::from(
+        "reading,m,delta_opt_coarse,delta_opt_n_phases,delta_opt,delta_opt_half_density,step_ratio,shift_phases_steps,shift_grid_steps,window_low,window_high,candidates,at_grid_end,outside_window\n",
+    );
     for (name, c) in READINGS.into_iter().zip(&costs) {
-        let (optimum, at_edge) = optima(c, &deltas, None, h);
-        let optimum_half_phases = if phases.len() > 1 {
-            optima(c, &deltas, Some(&half_phases), h).0
-        } else {
-            Vec::new()
-        };
-        let optimum_half_grid = if deltas.len() > 2 {
-            optima(c, &half_grid, None, h).0
-        } else {
-            Vec::new()
-        };
-        for &(m, d) in &optimum {
-            let at = |v: &[(f64, f64)]| {
-                v.iter()
-                    .find(|p| key(p.0) == key(m))
-                    .map_or(String::new(), |p| p.1.to_string())
-            };
+        let refined: Vec<Refined> = refine::plans(c, &g)
+            .iter()
+            .filter_map(|p| refine::refine(p, c, &g))
+            .collect();
+        for r in &refined {
             let _ = writeln!(
                 optimum_csv,
-                "{name},{m},{d},{},{}",
-                at(&optimum_half_phases),
-                at(&optimum_half_grid)
+                "{name},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                r.m,
+                r.coarse,
+                r.n_phases,
+                r.doubled,
+                r.half_density,
+                r.ratio,
+                r.shift_phases,
+                r.shift_grid,
+                r.window[0],
+                r.window[1],
+                r.candidates,
+                r.at_grid_end,
+                r.outside_window
             );
         }
+        let optimum: Vec<(f64, f64)> = refined.iter().map(|r| (r.m, r.doubled)).collect();
         let fit = if name == "literal" {
             tuning::fit_through(t.m0, t.delta0, &optimum)
         } else {
             tuning::fit(t.m0, &optimum)
         };
+        let largest = |f: fn(&Refined) -> f64| refined.iter().map(f).reduce(f64::max);
         readings.push(Reading {
             name,
-            at_edge,
-            shift_phases: largest_shift(ratio, &optimum, &optimum_half_phases),
-            shift_grid: largest_shift(ratio, &optimum, &optimum_half_grid),
+            shift_phases: largest(|r| r.shift_phases),
+            shift_grid: largest(|r| r.shift_grid),
+            at_edge: refined.iter().filter(|r| r.at_grid_end).count(),
+            outside_window: refined.iter().filter(|r| r.outside_window).count(),
             verdict: verdict(fit.as_ref(), t.a_paper),
             fit,
             optimum,
-            optimum_half_phases,
-            optimum_half_grid,
+            refined,
         });
     }
     std::fs::write(out.join("tuning_optimum.csv"), optimum_csv)
         .context("cannot write tuning_optimum.csv")?;
 
     let mut drawn = Vec::new();
-    // Fig. 7: the phase-averaged costs of the middle (K, n) group, current reading.
+    // Fig. 7: the first stage's phase-averaged costs (coarse grid, N phases) of the middle
+    // (K, n) group, current reading.
     let groups: Vec<(i64, i64)> = costs[0]
         .values()
         .flat_map(|g| g.keys().copied())
@@ -485,15 +505,19 @@ pub(super) fn tuning_study(
         let lines: Vec<(String, Vec<f64>, Vec<f64>)> = costs[0]
             .iter()
             .step_by(every)
-            .filter_map(|(&m, g)| {
-                let by_delta = g.get(&(k, n))?;
-                let (ds, js): (Vec<f64>, Vec<f64>) = by_delta
+            .filter_map(|(&m, gr)| {
+                let by_delta = gr.get(&(k, n))?;
+                let (ds, js): (Vec<f64>, Vec<f64>) = g
+                    .coarse
                     .iter()
-                    .map(|(&d, v)| {
-                        (
-                            unkey(d),
-                            v.iter().map(|p| p.1).sum::<f64>() / v.len().max(1) as f64,
-                        )
+                    .filter_map(|d| {
+                        let js: Vec<f64> = by_delta
+                            .get(d)?
+                            .iter()
+                            .filter(|(ph, _)| g.phases.contains(ph))
+                            .map(|p| p.1)
+                            .collect();
+                        Some((unkey(*d), js.iter().sum::<f64>() / js.len().max(1) as f64))
                     })
                     .unzip();
                 Some((format!("m = {:.2} kg", unkey(m)), ds, js))
@@ -503,22 +527,24 @@ pub(super) fn tuning_study(
             "K = {} N/m, n = {}, mean over {} phases",
             unkey(k),
             unkey(n),
-            phases.len()
+            g.phases.len()
         );
         drawn.push(figures::tuning_cost(out, &title, &lines)?);
-        if let Some(d) = fig9(t, hybrid, &pures, &readings[0], (k, n), phases[0], out)? {
+        if let Some(d) = fig9(t, hybrid, pure, &readings[0], (k, n), g.phases[0], out)? {
             drawn.push(d);
         }
     }
     for r in &readings {
+        let at = |f: fn(&Refined) -> f64| r.refined.iter().map(|x| (x.m, f(x))).collect();
         let series = vec![
             (
-                format!("delta_opt, {} phases", phases.len()),
+                format!("delta_opt, {} phases", g.doubled.len()),
                 r.optimum.clone(),
             ),
+            (format!("{} phases", g.phases.len()), at(|x| x.n_phases)),
             (
-                format!("delta_opt, {} phases", half_phases.len()),
-                r.optimum_half_phases.clone(),
+                format!("{} phases, half the grid density", g.doubled.len()),
+                at(|x| x.half_density),
             ),
         ];
         let panel = ("eq. 21 sum over K and n".to_string(), series);
@@ -526,8 +552,11 @@ pub(super) fn tuning_study(
     }
     Ok(Tuning {
         readings,
-        phases: phases.len(),
-        deltas: deltas.len(),
+        phases: g.phases.len(),
+        phases_refined: g.doubled.len(),
+        deltas: g.coarse.len(),
+        splits: g.splits,
+        refined_runs: refined.map_or(0, |e| e.runs.len()),
         drawn,
     })
 }
@@ -537,7 +566,7 @@ pub(super) fn tuning_study(
 fn fig9(
     t: &TuningSpec,
     hybrid: &Experiment,
-    pures: &BTreeMap<(i64, i64, i64), Vec<f64>>,
+    pure: &Experiment,
     reading: &Reading,
     (k, n): (i64, i64),
     phase: i64,
@@ -568,10 +597,18 @@ fn fig9(
         .iter()
         .copied()
         .min_by(|a, b| period(a).total_cmp(&period(b)));
-    let (imp, adm) = (
-        pures.get(&(key(t.m0), k, key(1.0))),
-        pures.get(&(key(t.m0), k, key(0.0))),
-    );
+    let pure_at = |duty: f64| -> Result<Option<Vec<f64>>> {
+        pure.runs
+            .iter()
+            .find(|r| {
+                r.ok && r.value(&t.mass).map(key) == Some(key(t.m0))
+                    && r.value(&t.stiffness).map(key) == Some(k)
+                    && r.value(&t.duty).map(key) == Some(key(duty))
+            })
+            .map(|r| response(t, r))
+            .transpose()
+    };
+    let (imp, adm) = (pure_at(1.0)?, pure_at(0.0)?);
     let (Some(d), Some(small), Some(imp), Some(adm)) = (optimum, smallest, imp, adm) else {
         return Ok(None);
     };
@@ -581,7 +618,7 @@ fn fig9(
     let nn = unkey(n);
     let expected: Vec<f64> = imp
         .iter()
-        .zip(adm)
+        .zip(&adm)
         .map(|(i, a)| nn * i + (1.0 - nn) * a)
         .collect();
     let mut lines = vec![("n p_IMP + (1 - n) p_ADM (eq. 18)".to_string(), expected)];
@@ -591,10 +628,11 @@ fn fig9(
             response(t, r)?,
         ));
     }
-    lines.push(("pure impedance (n = 1)".into(), imp.clone()));
-    lines.push(("pure admittance (n = 0)".into(), adm.clone()));
+    let samples = imp.len();
+    lines.push(("pure impedance (n = 1)".into(), imp));
+    lines.push(("pure admittance (n = 0)".into(), adm));
     let h = hybrid.scenario.step;
-    let time: Vec<f64> = (0..imp.len())
+    let time: Vec<f64> = (0..samples)
         .map(|i| hybrid.scenario.start + i as f64 * h)
         .collect();
     let title = format!(
@@ -623,6 +661,7 @@ mod tests {
     #[test]
     fn realisable_periods_have_phases_of_a_tick_at_least() {
         let h = 1e-3;
+        use refine::realisable;
         assert!(realisable(h, 0.5, 0.002));
         assert!(!realisable(h, 0.25, 0.002) && !realisable(h, 0.75, 0.002));
         assert!(realisable(h, 0.25, 0.004) && realisable(h, 0.75, 0.004));

@@ -15,6 +15,7 @@ pub mod figure;
 pub mod figures;
 pub mod inertia;
 pub mod metrics;
+pub mod refine;
 pub mod report;
 pub mod trace;
 pub mod tuning;
@@ -106,6 +107,10 @@ pub struct TuningSpec {
     pub delta0: f64,
     /// The paper's exponent.
     pub a_paper: f64,
+    /// The second stage of the search of delta_opt ([`refine`]): steps per coarse interval
+    /// of the refined window (even, from 2 to 64; every other point of it is the grid of half
+    /// the density).
+    pub refine: usize,
 }
 
 /// Options of `cosim study`.
@@ -177,6 +182,21 @@ pub fn load(path: &Path) -> Result<StudySpec> {
             );
         }
     }
+    let splits = spec.tuning.refine;
+    if !(2..=64).contains(&splits) || !splits.is_multiple_of(2) {
+        bail!(
+            "{}: tuning.refine = {splits}: the steps per coarse interval must be even, from 2 to 64",
+            path.display()
+        );
+    }
+    let refined = refined_name(&spec.tuning);
+    if spec.experiments.iter().any(|e| e.name == refined) {
+        bail!(
+            "{}: experiment `{refined}`: the name is the tuning study's second stage (`{}` + `_refined`)",
+            path.display(),
+            spec.tuning.hybrid
+        );
+    }
     for key in [&spec.tuning.hybrid, &spec.tuning.pure] {
         match spec.experiments.iter().find(|e| &e.name == key) {
             None => bail!("{}: tuning names no experiment `{key}`", path.display()),
@@ -226,18 +246,7 @@ pub fn run(path: &Path, out: &Path, opts: &StudyOptions) -> Result<report::Study
             execute(&e, &s, &fmus, &dir, opts, &SwitchMetrics, run::Traces::Csv)?
         };
         let wall_s = clock.elapsed().as_secs_f64();
-        let failed = runs.iter().filter(|r| !r.ok).count();
-        eprintln!(
-            "study: [{}/{total}] {:<10} {:>5} run(s) in {wall_s:6.1} s{}",
-            k + 1,
-            e.name,
-            runs.len(),
-            if failed > 0 {
-                format!(", {failed} failed")
-            } else {
-                String::new()
-            }
-        );
+        finished(&format!("{}/{total}", k + 1), &e.name, &runs, wall_s);
         experiments.push(Experiment {
             spec: e,
             scenario: s,
@@ -245,7 +254,82 @@ pub fn run(path: &Path, out: &Path, opts: &StudyOptions) -> Result<report::Study
             wall_s,
         });
     }
+    if let Some(stage) = second_stage(&spec, &experiments, out, opts)? {
+        experiments.push(stage);
+    }
     report::write(&spec, &experiments, out, opts.quick)
+}
+
+/// The progress line of a finished experiment.
+fn finished(label: &str, name: &str, runs: &[RunOutcome], wall_s: f64) {
+    let failed = runs.iter().filter(|r| !r.ok).count();
+    eprintln!(
+        "study: [{label}] {name:<10} {:>5} run(s) in {wall_s:6.1} s{}",
+        runs.len(),
+        if failed > 0 {
+            format!(", {failed} failed")
+        } else {
+            String::new()
+        }
+    );
+}
+
+/// The name (and output folder) of the tuning study's second stage.
+pub fn refined_name(t: &TuningSpec) -> String {
+    format!("{}_refined", t.hybrid)
+}
+
+/// The tuning study's second stage ([`refine`]): the runs the first stage's costs ask for
+/// ([`analysis::refinement`]), a list sweep of the hybrid scenario, kept in memory like the
+/// first stage's. None when the study has no tuning runs or nothing to add.
+fn second_stage(
+    spec: &StudySpec,
+    experiments: &[Experiment],
+    out: &Path,
+    opts: &StudyOptions,
+) -> Result<Option<Experiment>> {
+    let t = &spec.tuning;
+    let find = |name: &str| experiments.iter().find(|e| e.spec.name == name);
+    let (Some(hybrid), Some(pure)) = (find(&t.hybrid), find(&t.pure)) else {
+        return Ok(None);
+    };
+    let Some(sweep) = analysis::refinement(t, hybrid, pure)? else {
+        return Ok(None);
+    };
+    let clock = Instant::now();
+    let mut s = hybrid.scenario.clone();
+    s.sweep = Some(sweep);
+    let e = ExperimentSpec {
+        name: refined_name(t),
+        scenario: hybrid.spec.scenario.clone(),
+        title: format!(
+            "tuning of a, second stage: refined windows and candidates with twice the phases ({})",
+            hybrid.spec.name
+        ),
+        role: Role::Tuning,
+        quick: Variant::default(),
+    };
+    let fmus = plan::load_fmus(&s).with_context(|| format!("experiment `{}`", e.name))?;
+    let hook = Keeping {
+        variable: t.response.clone(),
+    };
+    let runs = execute(
+        &e,
+        &s,
+        &fmus,
+        &out.join(&e.name),
+        opts,
+        &hook,
+        run::Traces::None,
+    )?;
+    let wall_s = clock.elapsed().as_secs_f64();
+    finished("2nd stage", &e.name, &runs, wall_s);
+    Ok(Some(Experiment {
+        spec: e,
+        scenario: s,
+        runs,
+        wall_s,
+    }))
 }
 
 fn execute<H: Hook<Metrics = Metrics>>(
@@ -380,6 +464,7 @@ response = "plant.x[3]"
 m0 = 1.0
 delta0 = 0.02
 a_paper = 0.68
+refine = 8
 "#;
 
     fn load_text(text: &str) -> Result<StudySpec> {

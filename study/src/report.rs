@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::analysis::{MethodRow, Reading, RunRow, Tuning, method_rows, run_row, tuning_study};
 use super::figures::{self, Drawn};
 use super::inertia;
+use super::refine::Refined;
 use super::trace::Trace;
 use super::{Experiment, Role, RunOutcome, StudySpec};
 
@@ -51,9 +52,13 @@ pub struct InertiaSummary {
 /// The tuning study in summary.json.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TuningSummary {
-    /// Switching phases averaged and periods in the grid.
+    /// Switching phases averaged in the first stage (N) and the second (2N), periods of the
+    /// coarse grid, steps per coarse interval of the refined window, runs of the second stage.
     pub phases: usize,
+    pub phases_refined: usize,
     pub deltas: usize,
+    pub refine: usize,
+    pub refined_runs: usize,
     /// By reading ("current", "nominal", "literal").
     pub readings: BTreeMap<String, ReadingSummary>,
 }
@@ -67,17 +72,21 @@ pub struct ReadingSummary {
     pub a_ci: Option<[f64; 2]>,
     pub r2: Option<f64>,
     pub delta0: Option<f64>,
-    /// The minimiser of eq. 21's sum per inertia: all phases, every other phase, every other
-    /// period of the grid.
+    /// delta_opt per inertia: the minimiser of eq. 21's sum, 2N phases on the refined grid
+    /// (what eq. 17 is fitted to).
     pub delta_opt: Vec<Optimum>,
-    pub delta_opt_half_phases: Vec<Optimum>,
-    pub delta_opt_half_grid: Vec<Optimum>,
-    /// The largest move of delta_opt between all and half the phases, and between the full
-    /// and the halved grid, in steps of the full grid; `stable` when neither exceeds 1.
+    /// Per inertia, side by side: the first stage's optimum, delta_opt at N and 2N phases,
+    /// at half the grid density, and the moves in steps of the refined grid
+    /// ([`crate::refine`]).
+    pub optima: Vec<Refined>,
+    /// The largest moves over the inertias, halving the phases and halving the grid
+    /// density, in steps of the refined grid; `stable` when neither exceeds 1.
     pub shift_phases_steps: Option<f64>,
     pub shift_grid_steps: Option<f64>,
     pub stable: bool,
     pub optima_at_grid_end: usize,
+    /// Optima outside their refined window (another coarse minimum won with 2N phases).
+    pub optima_outside_window: usize,
     /// "reproduced", "contradicted" or "not identifiable" ([`super::analysis::verdict`]).
     pub verdict: String,
 }
@@ -112,14 +121,14 @@ impl ReadingSummary {
             r2: r.fit.map(|f| f.r2),
             delta0: r.fit.map(|f| f.delta0),
             delta_opt: list(&r.optimum),
-            delta_opt_half_phases: list(&r.optimum_half_phases),
-            delta_opt_half_grid: list(&r.optimum_half_grid),
+            optima: r.refined.clone(),
             shift_phases_steps: r.shift_phases,
             shift_grid_steps: r.shift_grid,
             stable: [r.shift_phases, r.shift_grid]
                 .iter()
                 .all(|s| s.is_some_and(|s| s <= 1.0)),
             optima_at_grid_end: r.at_edge,
+            optima_outside_window: r.outside_window,
             verdict: r.verdict.to_string(),
         }
     }
@@ -195,7 +204,7 @@ pub fn write(
 
     let t = &spec.tuning;
     let mut tuning = match (find(&t.hybrid), find(&t.pure)) {
-        (Some(h), Some(p)) => tuning_study(t, h, p, out)?,
+        (Some(h), Some(p)) => tuning_study(t, h, find(&super::refined_name(t)), p, out)?,
         _ => Tuning::default(),
     };
     let readings = &tuning.readings;
@@ -211,7 +220,10 @@ pub fn write(
         quick,
         tuning: TuningSummary {
             phases: tuning.phases,
+            phases_refined: tuning.phases_refined,
             deltas: tuning.deltas,
+            refine: tuning.splits,
+            refined_runs: tuning.refined_runs,
             readings: readings
                 .iter()
                 .map(|r| (r.name.to_string(), ReadingSummary::of(r)))
@@ -566,7 +578,8 @@ fn ranking_verdict(rows: &[MethodRow]) -> Option<RankingVerdict> {
 }
 
 /// The tuning study's section of report.md: the setup, the fit and verdict per reading, and
-/// delta_opt per inertia at all and at half the phases (the stability check of the optimum).
+/// delta_opt per inertia at N and 2N phases and at the two grid densities (the stability
+/// check of the optimum, [`crate::refine`]).
 fn tuning_section(
     s: &mut String,
     spec: &StudySpec,
@@ -583,29 +596,34 @@ fn tuning_section(
     };
     let _ = writeln!(
         s,
-        "## Tuning of the exponent a (section 3.2.1, eqs. 17-21)\n\nThe 1-DoF point mass (`scenarios/{}`, `scenarios/{}`). The controller holds a nominal model (Mx_in = m0 = {} kg, a constant) while the plant's mass m varies, so both pure responses depend on m. The response is p = x - x_ref (`{}`, eq. 20). For each inertia m, environment K, duty cycle n and period delta, the cost of eq. 19 is averaged over {} switching phases (`switch.phase`, eq. 11's t0); eq. 21 sums the phase-averaged costs over the environments and duty cycles, each normalised by its mean over the {} periods of the grid, over the periods every duty cycle can realise at the {} ms tick (both phases at least one tick, min(n, 1 - n) delta >= h: a shorter phase falls on a tick or is skipped, so it would measure another duty cycle), and its minimiser (refined by a parabola in log delta) is delta_opt(m). Eq. 17 is fitted by least squares in log-log with the regression's 95 % interval of a. Three readings of the reference of eq. 19: eq. 18's blend n p_IMP + (1 - n) p_ADM of the pure responses at the *current* inertia m or at the *nominal* m0, and eq. 20 *literally*: the hybrid at (m0, delta0 = {} ms), where delta(m0) = delta0 holds by construction (delta0 fixed in the fit, m0 itself left out). Verdict: *not identifiable* when R^2 < {}, else *reproduced* when the interval contains {}, else *contradicted*.\n",
+        "## Tuning of the exponent a (section 3.2.1, eqs. 17-21)\n\nThe 1-DoF point mass (`scenarios/{}`, `scenarios/{}`). The controller holds a nominal model (Mx_in = m0 = {} kg, a constant) while the plant's mass m varies, so both pure responses depend on m. The response is p = x - x_ref (`{}`, eq. 20). For each inertia m, environment K, duty cycle n and period delta, the cost of eq. 19 is averaged over the switching phases (`switch.phase`, eq. 11's t0); eq. 21 sums the phase-averaged costs over the environments and duty cycles, each normalised by its mean over the {} periods of the coarse grid with {} phases, over the periods every duty cycle can realise at the {} ms tick (both phases at least one tick, min(n, 1 - n) delta >= h: a shorter phase falls on a tick or is skipped, so it would measure another duty cycle).\n\ndelta_opt(m) is found in two stages. The first, on the coarse grid with N = {} phases, gives a provisional optimum (the smallest sum, refined by a parabola in log delta) and the grid's other local minima. The second ({} runs) measures, with 2N = {} phases, the refined window around the provisional optimum (its two neighbouring coarse intervals, each split into {} geometric steps) and every other local minimum of the coarse sum. delta_opt is the 2N-phase sum's minimiser in the window (parabola again) unless another local minimum's 2N-phase sum is smaller. The check doubles the phases (the same search with N phases) and the grid density (the same with 2N phases on every other point of the window), and measures both moves in steps of the refined grid: stable when neither exceeds one step.\n\nEq. 17 is fitted by least squares in log-log to delta_opt with the regression's 95 % interval of a. Three readings of the reference of eq. 19: eq. 18's blend n p_IMP + (1 - n) p_ADM of the pure responses at the *current* inertia m or at the *nominal* m0, and eq. 20 *literally*: the hybrid at (m0, delta0 = {} ms), where delta(m0) = delta0 holds by construction (delta0 fixed in the fit, m0 itself left out). Verdict: *not identifiable* when R^2 < {}, else *reproduced* when the interval contains {}, else *contradicted*.\n",
         scenario(&t.hybrid),
         scenario(&t.pure),
         t.m0,
         t.response,
-        tu.phases,
         tu.deltas,
+        tu.phases,
         experiments
             .iter()
             .find(|e| e.spec.name == t.hybrid)
             .map_or(f64::NAN, |e| e.scenario.step * 1e3),
+        tu.phases,
+        tu.refined_runs,
+        tu.phases_refined,
+        tu.refine,
         t.delta0 * 1e3,
         super::analysis::GOOD_FIT_R2,
         t.a_paper
     );
     let _ = writeln!(
         s,
-        "| reading | a | 95 % interval | delta0 [ms] | R^2 | optima at a grid end | largest move, half the phases [steps] | largest move, half the grid [steps] | verdict |\n|---|---|---|---|---|---|---|---|---|"
+        "| reading | a | 95 % interval | delta0 [ms] | R^2 | optima at a grid end | optima outside their window | largest move, {} to {} phases [steps] | largest move, half to full density [steps] | stable | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|",
+        tu.phases, tu.phases_refined
     );
     for (name, r) in &tu.readings {
         let _ = writeln!(
             s,
-            "| {name} | **{}** | [{}, {}] | {} | {} | {} of {} | {} | {} | **{}** |",
+            "| {name} | **{}** | [{}, {}] | {} | {} | {} of {} | {} | {} | {} | {} | **{}** |",
             fmt(r.a, 3),
             fmt(r.a_ci.map(|c| c[0]), 3),
             fmt(r.a_ci.map(|c| c[1]), 3),
@@ -613,8 +631,10 @@ fn tuning_section(
             fmt(r.r2, 2),
             r.optima_at_grid_end,
             r.delta_opt.len(),
+            r.optima_outside_window,
             fmt(r.shift_phases_steps, 2),
             fmt(r.shift_grid_steps, 2),
+            if r.stable { "yes" } else { "**no**" },
             r.verdict
         );
     }
@@ -624,58 +644,55 @@ fn tuning_section(
         fmt(summary.a_fit, 3),
         t.a_paper
     );
-    // delta_opt side by side: all phases against every other phase, per reading.
-    let names: Vec<&String> = tu.readings.keys().collect();
-    if let Some(first) = tu.readings.values().next() {
-        let _ = write!(
-            s,
-            "delta_opt [ms] per inertia, at {} and at {} phases (the optimum is stable when halving the phases or the grid moves it by at most one step of the grid):\n\n| m [kg] |",
-            tu.phases,
-            tu.phases.div_ceil(2)
-        );
-        for n in &names {
-            let _ = write!(
+    // delta_opt side by side per reading and inertia: both phase counts, both densities.
+    let _ = writeln!(
+        s,
+        "delta_opt [ms] per reading and inertia: the first stage (coarse grid, {n} phases), the refined grid with {n} and with {n2} phases (delta_opt), half the refined density with {n2} phases, the moves of delta_opt in steps of the refined grid (step = ratio - 1), and the window searched:\n\n| reading | m [kg] | coarse, {n} ph. | refined, {n} ph. | **refined, {n2} ph.** | half density, {n2} ph. | step [%] | move, phases | move, density | window [ms] | other minima |\n|---|---|---|---|---|---|---|---|---|---|---|",
+        n = tu.phases,
+        n2 = tu.phases_refined
+    );
+    for (name, r) in &tu.readings {
+        for o in &r.optima {
+            let _ = writeln!(
                 s,
-                " {n}, {} phases | {n}, {} phases |",
-                tu.phases,
-                tu.phases.div_ceil(2)
+                "| {name} | {} | {} | {} | **{}** | {} | {} | {} | {} | {}-{}{} | {} |",
+                o.m,
+                fmt(Some(o.coarse * 1e3), 2),
+                fmt(Some(o.n_phases * 1e3), 2),
+                fmt(Some(o.doubled * 1e3), 2),
+                fmt(Some(o.half_density * 1e3), 2),
+                fmt(Some((o.ratio - 1.0) * 100.0), 2),
+                fmt(Some(o.shift_phases), 2),
+                fmt(Some(o.shift_grid), 2),
+                fmt(Some(o.window[0] * 1e3), 2),
+                fmt(Some(o.window[1] * 1e3), 2),
+                if o.outside_window {
+                    " (optimum outside)"
+                } else if o.at_grid_end {
+                    " (grid end)"
+                } else {
+                    ""
+                },
+                o.candidates
             );
         }
-        let _ = writeln!(s, "\n|---|{}", "---|---|".repeat(names.len()));
-        for o in &first.delta_opt {
-            let _ = write!(s, "| {} |", o.m);
-            for r in tu.readings.values() {
-                let at = |v: &[Optimum]| {
-                    v.iter()
-                        .find(|p| (p.m - o.m).abs() < 1e-9)
-                        .map(|p| p.delta_opt * 1e3)
-                };
-                let _ = write!(
-                    s,
-                    " {} | {} |",
-                    fmt(at(&r.delta_opt), 2),
-                    fmt(at(&r.delta_opt_half_phases), 2)
-                );
-            }
-            let _ = writeln!(s);
-        }
-        let unstable: Vec<&str> = tu
-            .readings
-            .iter()
-            .filter(|(_, r)| !r.stable)
-            .map(|(n, _)| n.as_str())
-            .collect();
-        let _ = writeln!(
-            s,
-            "\n{} The costs per run and phase are in `tuning_cost.csv`, the optima in `tuning_optimum.csv`; `fig7_tuning_cost.svg` shows phase-averaged curves, `fig8_tuning_optimum_<reading>.svg` the optima and fits.\n",
-            if unstable.is_empty() {
-                "Every reading's delta_opt is stable in this sense.".to_string()
-            } else {
-                format!(
-                    "**Not stable**: {} (the optimum still moves by more than one grid step; more phases or a finer grid are needed before its a means anything).",
-                    unstable.join(", ")
-                )
-            }
-        );
     }
+    let unstable: Vec<&str> = tu
+        .readings
+        .iter()
+        .filter(|(_, r)| !r.stable)
+        .map(|(n, _)| n.as_str())
+        .collect();
+    let _ = writeln!(
+        s,
+        "\n{} The costs per run and phase are in `tuning_cost.csv`, the optima in `tuning_optimum.csv`; `fig7_tuning_cost.svg` shows the first stage's phase-averaged curves (nothing else smooths them), `fig8_tuning_optimum_<reading>.svg` the optima at both phase counts and the fits.\n",
+        if unstable.is_empty() {
+            "Every reading's delta_opt is stable in this sense.".to_string()
+        } else {
+            format!(
+                "**Not stable**: {} (doubling the phases or the grid density still moves an optimum by more than one step of the refined grid; the table above shows which inertias).",
+                unstable.join(", ")
+            )
+        }
+    );
 }

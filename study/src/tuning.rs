@@ -32,16 +32,27 @@ pub fn cost_to(h: f64, hybrid: &[f64], reference: &[f64]) -> f64 {
 /// non-finite cost makes that delta non-finite; a group whose mean is not finite and
 /// positive is left out. Every curve has the grid's length.
 pub fn normalised_sum(curves: &[Vec<f64>]) -> Vec<f64> {
+    let scales: Vec<Option<f64>> = curves.iter().map(|c| scale(c)).collect();
+    weighted_sum(curves, &scales)
+}
+
+/// A group's scale in eq. 21: the mean of its finite costs, None unless finite and positive.
+pub fn scale(curve: &[f64]) -> Option<f64> {
+    let finite: Vec<f64> = curve.iter().copied().filter(|x| x.is_finite()).collect();
+    let mean = finite.iter().sum::<f64>() / finite.len().max(1) as f64;
+    (mean.is_finite() && mean > 0.0).then_some(mean)
+}
+
+/// Eq. 21's sum with given scales: sum over the groups of curve / scale, leaving out the
+/// groups without a scale (so that curves over a part of the grid, a refined window, weigh
+/// as they do over the whole grid). Every curve has the length of the first.
+pub fn weighted_sum(curves: &[Vec<f64>], scales: &[Option<f64>]) -> Vec<f64> {
     let len = curves.first().map_or(0, Vec::len);
     let mut sum = vec![0.0; len];
-    for c in curves {
-        let finite: Vec<f64> = c.iter().copied().filter(|x| x.is_finite()).collect();
-        let mean = finite.iter().sum::<f64>() / finite.len().max(1) as f64;
-        if !(mean.is_finite() && mean > 0.0) {
-            continue;
-        }
-        for (s, x) in sum.iter_mut().zip(c) {
-            *s += x / mean;
+    for (c, s) in curves.iter().zip(scales) {
+        let Some(s) = s else { continue };
+        for (acc, x) in sum.iter_mut().zip(c) {
+            *acc += x / s;
         }
     }
     sum
@@ -102,6 +113,45 @@ pub fn fit_through(m0: f64, delta0: f64, points: &[(f64, f64)]) -> Option<PowerL
 /// two periods.
 pub fn grid_steps(ratio: f64, a: f64, b: f64) -> f64 {
     (a / b).ln().abs() / ratio.ln().abs()
+}
+
+/// The locally refined grid of periods around `grid[i]` (increasing, positive): the two
+/// neighbouring intervals of the coarse grid, [grid[i - 1], grid[i]] and [grid[i], grid[i + 1]]
+/// (one of them at an end of the grid), each split geometrically into `splits` equal steps
+/// in log(delta). It holds the coarse points themselves, exactly; every other point of it is
+/// the grid with `splits / 2` steps per interval (the grid density halved). Empty for an index
+/// outside the grid or no split.
+pub fn refined_window(grid: &[f64], i: usize, splits: usize) -> Vec<f64> {
+    if i >= grid.len() || splits == 0 {
+        return Vec::new();
+    }
+    let (lo, hi) = (i.saturating_sub(1), (i + 1).min(grid.len() - 1));
+    let mut out = vec![grid[lo]];
+    for w in grid[lo..=hi].windows(2) {
+        let r = (w[1] / w[0]).ln() / splits as f64;
+        out.extend((1..splits).map(|k| w[0] * (r * k as f64).exp()));
+        out.push(w[1]);
+    }
+    out
+}
+
+/// The switching phases doubled: for N phases k / N (k = 0..N, in any order), the 2N phases
+/// k / (2N), which hold the N given ones; None when the phases are not k / N.
+pub fn doubled_phases(phases: &[f64]) -> Option<Vec<f64>> {
+    let n = phases.len();
+    let mut k: Vec<usize> = phases
+        .iter()
+        .map(|p| {
+            let k = (p * n as f64).round();
+            ((p * n as f64 - k).abs() < 1e-9 && k >= 0.0).then_some(k as usize)
+        })
+        .collect::<Option<_>>()?;
+    k.sort_unstable();
+    k.dedup();
+    if n == 0 || k != (0..n).collect::<Vec<_>>() {
+        return None;
+    }
+    Some((0..2 * n).map(|j| j as f64 / (2 * n) as f64).collect())
 }
 
 /// The minimiser of `cost` over the grid `deltas` (increasing, positive), refined by the
@@ -270,6 +320,40 @@ mod tests {
         assert!((f.a - 0.68).abs() < 1e-12 && f.points == 3, "{f:?}");
         assert!((f.a_ci[1] - f.a_ci[0]).abs() < 1e-9 && (f.r2 - 1.0).abs() < 1e-12);
         assert_eq!(fit_through(1.0, 0.02, &pts[..2]), None);
+    }
+
+    /// The refined window splits each neighbouring coarse interval geometrically (closed
+    /// form: constant ratio (b / a)^(1 / splits)) and holds the coarse points; at the ends of
+    /// the grid it is one-sided.
+    #[test]
+    fn refined_window_is_geometric_and_holds_the_coarse_points() {
+        let grid = [0.01, 0.02, 0.05, 0.06];
+        let w = refined_window(&grid, 1, 4);
+        assert_eq!(w.len(), 9);
+        assert_eq!((w[0], w[4], w[8]), (0.01, 0.02, 0.05));
+        for (k, pair) in w.windows(2).enumerate() {
+            let expect = if k < 4 { 2f64 } else { 2.5 }.powf(0.25);
+            assert!((pair[1] / pair[0] - expect).abs() < 1e-12, "{w:?}");
+        }
+        let end = refined_window(&grid, 3, 2);
+        assert_eq!(end.len(), 3);
+        assert!((end[1] - (0.05f64 * 0.06).sqrt()).abs() < 1e-15 && end[2] == 0.06);
+        let start = refined_window(&grid, 0, 2);
+        assert_eq!(start.len(), 3);
+        assert!((start[1] - (0.01f64 * 0.02).sqrt()).abs() < 1e-15 && start[0] == 0.01);
+        assert!(refined_window(&grid, 4, 2).is_empty());
+    }
+
+    /// Doubling k / N gives k / 2N, which holds the given phases; phases that are not k / N
+    /// are refused.
+    #[test]
+    fn doubled_phases_interleave_the_given_ones() {
+        let d = doubled_phases(&[0.5, 0.0, 0.25, 0.75]).unwrap();
+        assert_eq!(d, [0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875]);
+        assert_eq!(doubled_phases(&[0.0]).unwrap(), [0.0, 0.5]);
+        assert_eq!(doubled_phases(&[0.0, 0.3]), None);
+        assert_eq!(doubled_phases(&[0.0, 0.0]), None);
+        assert_eq!(doubled_phases(&[]), None);
     }
 
     /// Eq. 21: two groups of different scale weigh the same after normalisation by their
