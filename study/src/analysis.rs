@@ -443,7 +443,7 @@ pub(super) fn tuning_study(
 
     let mut readings = Vec::new();
     let mut optimum_csv = String::from(
-        "reading,m,delta_opt_coarse,delta_opt_n_phases,delta_opt,delta_opt_half_density,step_ratio,shift_phases_steps,shift_grid_steps,window_low,window_high,candidates,at_grid_end,outside_window\n",
+        "reading,m,delta_opt_coarse,delta_opt_n_phases,delta_opt,delta_opt_half_density,step_ratio,shift_phases_steps,shift_grid_steps,phase_error,window_rise,window_low,window_high,candidates,at_grid_end,outside_window\n",
     );
     for (name, c) in READINGS.into_iter().zip(&costs) {
         let refined: Vec<Refined> = refine::plans(c, &g)
@@ -453,7 +453,7 @@ pub(super) fn tuning_study(
         for r in &refined {
             let _ = writeln!(
                 optimum_csv,
-                "{name},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{name},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.m,
                 r.coarse,
                 r.n_phases,
@@ -462,6 +462,8 @@ pub(super) fn tuning_study(
                 r.ratio,
                 r.shift_phases,
                 r.shift_grid,
+                r.phase_error.map_or(String::new(), |x| x.to_string()),
+                r.window_rise.map_or(String::new(), |x| x.to_string()),
                 r.window[0],
                 r.window[1],
                 r.candidates,

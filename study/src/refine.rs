@@ -97,6 +97,14 @@ pub(super) struct Plan {
     pub candidates: Vec<i64>,
 }
 
+impl Plan {
+    /// Eq. 21's sum over `deltas` of the costs averaged over `phases`, with the first
+    /// stage's scales.
+    fn sum(&self, groups: &Groups, deltas: &[i64], phases: &[i64], h: f64) -> Vec<f64> {
+        tuning::weighted_sum(&curves(groups, deltas, phases, h), &self.scales)
+    }
+}
+
 /// The first stage for every inertia of `costs`: inertias whose coarse sum has no finite
 /// value have no plan.
 pub(super) fn plans(costs: &Costs, g: &Grids) -> Vec<Plan> {
@@ -179,8 +187,7 @@ pub(super) fn missing(plan: &Plan, groups: &Groups, g: &Grids) -> Vec<((i64, i64
 /// candidate's sum is smaller than the window's smallest. None without a finite sum.
 fn search(plan: &Plan, groups: &Groups, phases: &[i64], stride: usize, h: f64) -> Option<f64> {
     let window: Vec<i64> = plan.window.iter().step_by(stride).copied().collect();
-    let sum =
-        |deltas: &[i64]| tuning::weighted_sum(&curves(groups, deltas, phases, h), &plan.scales);
+    let sum = |deltas: &[i64]| plan.sum(groups, deltas, phases, h);
     let s = sum(&window);
     let grid: Vec<f64> = window.iter().map(|&d| unkey(d)).collect();
     let in_window = tuning::argmin(&grid, &s);
@@ -226,6 +233,14 @@ pub struct Refined {
     pub shift_phases: f64,
     #[serde(rename = "shift_grid_steps")]
     pub shift_grid: f64,
+    /// How well the 2N-phase sum resolves its minimum: its relative phase-sampling error at
+    /// the window point nearest delta_opt (the standard deviation of the one-phase sums over
+    /// the 2N phases / sqrt(2N), over the sum), and the relative rise of the sum across the
+    /// window ((largest - smallest) / smallest). A rise not well above the error is a plateau
+    /// at that error: its minimiser is decided by the sampling of the phases. None where the
+    /// smallest sum is 0 (eq. 20's literal reading at (m0, delta0)).
+    pub phase_error: Option<f64>,
+    pub window_rise: Option<f64>,
     /// The window's ends and how many other coarse local minima were measured with 2N phases.
     pub window: [f64; 2],
     pub candidates: usize,
@@ -245,6 +260,25 @@ pub(super) fn refine(plan: &Plan, costs: &Costs, g: &Grids) -> Option<Refined> {
     let n_phases = search(plan, groups, &g.phases, 1, g.h)?;
     let doubled = search(plan, groups, &g.doubled, 1, g.h)?;
     let half_density = search(plan, groups, &g.doubled, 2, g.h)?;
+    let sum = |deltas: &[i64], phases: &[i64]| plan.sum(groups, deltas, phases, g.h);
+    let window_sum: Vec<f64> = sum(&plan.window, &g.doubled)
+        .into_iter()
+        .filter(|s| s.is_finite())
+        .collect();
+    let lowest = window_sum.iter().copied().fold(f64::INFINITY, f64::min);
+    let highest = window_sum.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let nearest = *plan.window.iter().min_by(|a, b| {
+        let off = |d: i64| (unkey(d) / doubled).ln().abs();
+        off(**a).total_cmp(&off(**b))
+    })?;
+    let one_phase: Vec<f64> = g
+        .doubled
+        .iter()
+        .map(|&p| sum(&[nearest], &[p])[0])
+        .collect();
+    let mean = one_phase.iter().sum::<f64>() / one_phase.len() as f64;
+    let var = one_phase.iter().map(|x| (x - mean).powi(2)).sum::<f64>()
+        / (one_phase.len().max(2) - 1) as f64;
     let is = |d: f64, k: i64| key(d) == k;
     let at_grid_end = plan
         .realisable
@@ -263,6 +297,8 @@ pub(super) fn refine(plan: &Plan, costs: &Costs, g: &Grids) -> Option<Refined> {
         ratio,
         shift_phases: tuning::grid_steps(ratio, doubled, n_phases),
         shift_grid: tuning::grid_steps(ratio, doubled, half_density),
+        phase_error: Some((var / one_phase.len() as f64).sqrt() / mean).filter(|x| x.is_finite()),
+        window_rise: Some((highest - lowest) / lowest).filter(|x| x.is_finite()),
         window: [unkey(first), unkey(last)],
         candidates: plan.candidates.len(),
         at_grid_end,
@@ -373,5 +409,15 @@ mod tests {
             "{r:?}"
         );
         assert!((r.ratio - 1.25f64.powf(1.0 / 8.0)).abs() < 1e-6, "{r:?}");
+        // Every phase alike: no sampling error; the rise is the cost's over the window's
+        // points, (largest - smallest) / smallest.
+        assert_eq!(r.phase_error, Some(0.0), "{r:?}");
+        let js: Vec<f64> = plan.window.iter().map(|&d| j(unkey(d))).collect();
+        let lowest = js.iter().copied().fold(f64::INFINITY, f64::min);
+        let rise = (js.iter().copied().fold(0.0, f64::max) - lowest) / lowest;
+        assert!(
+            (r.window_rise.unwrap() - rise).abs() < 1e-6,
+            "{r:?} vs {rise}"
+        );
     }
 }

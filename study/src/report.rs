@@ -647,7 +647,7 @@ fn tuning_section(
     // delta_opt side by side per reading and inertia: both phase counts, both densities.
     let _ = writeln!(
         s,
-        "delta_opt [ms] per reading and inertia: the first stage (coarse grid, {n} phases), the refined grid with {n} and with {n2} phases (delta_opt), half the refined density with {n2} phases, the moves of delta_opt in steps of the refined grid (step = ratio - 1), and the window searched:\n\n| reading | m [kg] | coarse, {n} ph. | refined, {n} ph. | **refined, {n2} ph.** | half density, {n2} ph. | step [%] | move, phases | move, density | window [ms] | other minima |\n|---|---|---|---|---|---|---|---|---|---|---|",
+        "delta_opt [ms] per reading and inertia: the first stage (coarse grid, {n} phases), the refined grid with {n} and with {n2} phases (delta_opt), half the refined density with {n2} phases, the moves of delta_opt in steps of the refined grid (step = ratio - 1), how well the {n2}-phase sum resolves its minimum (its phase-sampling error at delta_opt, and its rise across the window: a rise not well above the error is a plateau whose minimiser the sampling of the phases decides), and the window searched:\n\n| reading | m [kg] | coarse, {n} ph. | refined, {n} ph. | **refined, {n2} ph.** | half density, {n2} ph. | step [%] | move, phases | move, density | phase error [%] | rise over the window [%] | window [ms] | other minima |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         n = tu.phases,
         n2 = tu.phases_refined
     );
@@ -655,7 +655,7 @@ fn tuning_section(
         for o in &r.optima {
             let _ = writeln!(
                 s,
-                "| {name} | {} | {} | {} | **{}** | {} | {} | {} | {} | {}-{}{} | {} |",
+                "| {name} | {} | {} | {} | **{}** | {} | {} | {} | {} | {} | {} | {}-{}{} | {} |",
                 o.m,
                 fmt(Some(o.coarse * 1e3), 2),
                 fmt(Some(o.n_phases * 1e3), 2),
@@ -664,6 +664,8 @@ fn tuning_section(
                 fmt(Some((o.ratio - 1.0) * 100.0), 2),
                 fmt(Some(o.shift_phases), 2),
                 fmt(Some(o.shift_grid), 2),
+                fmt(o.phase_error.map(|e| e * 100.0), 1),
+                fmt(o.window_rise.map(|e| e * 100.0), 1),
                 fmt(Some(o.window[0] * 1e3), 2),
                 fmt(Some(o.window[1] * 1e3), 2),
                 if o.outside_window {
