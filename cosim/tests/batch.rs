@@ -431,7 +431,10 @@ fn parallel_validation_reports_the_lowest_failing_run() {
             "--jobs",
             jobs,
         ]);
-        let e = refused(&o, &["sweep run 1 (k=1.0_method=rk4)", "`rk4` is not an item"]);
+        let e = refused(
+            &o,
+            &["sweep run 1 (k=1.0_method=rk4)", "`rk4` is not an item"],
+        );
         assert!(!e.contains("sweep run 3"), "{e}");
         assert!(!out.exists());
     }

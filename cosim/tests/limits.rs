@@ -127,11 +127,25 @@ fn a_sweep_too_large_to_write_is_refused_with_its_estimate() {
         "none",
     ]));
     refused(
-        &cosim(&["check", s(&scenario), "--max-output-bytes", "50M", "--traces", "none"]),
+        &cosim(&[
+            "check",
+            s(&scenario),
+            "--max-output-bytes",
+            "50M",
+            "--traces",
+            "none",
+        ]),
         &["the sweep of 1024 runs would write about"],
     );
     refused(
-        &cosim(&["check", s(&scenario), "--max-output-bytes", "1G", "--run-files", "none"]),
+        &cosim(&[
+            "check",
+            s(&scenario),
+            "--max-output-bytes",
+            "1G",
+            "--run-files",
+            "none",
+        ]),
         &["the sweep of 1024 runs would write about"],
     );
     // results.arrow is counted at 8 bytes a value and its framing (columnar::max_bytes), not

@@ -280,7 +280,10 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
     );
     for k in 1..=4 {
         assert!(out.join(format!("shard-{k}/summary.csv")).exists());
-        assert!(!out.join(format!("shard-{k}/runs")).exists(), "shard {k} wrote runs/");
+        assert!(
+            !out.join(format!("shard-{k}/runs")).exists(),
+            "shard {k} wrote runs/"
+        );
     }
 
     // 2. A task killed mid-run: the merge never runs, `merge --missing` names the task's

@@ -389,7 +389,9 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
             own.extend(plan::RUN_FILES);
             run::guard_scenario(&s, &out, &own)?;
             let report = run::execute_traced(&p, mode(native), &out, false, traces, hook)?;
-            let shown = file.as_ref().map_or(out.join("metrics.json"), |f| out.join(f));
+            let shown = file
+                .as_ref()
+                .map_or(out.join("metrics.json"), |f| out.join(f));
             if let Some(e) = report.error {
                 return Err(e.context(format!(
                     "the run stopped; the rows up to the failure are in {}",

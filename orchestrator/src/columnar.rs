@@ -110,9 +110,11 @@ const FIELD_OVERHEAD: u64 = 256;
 pub fn max_bytes(columns: &[String], rows: u64, batch_rows: u64) -> Option<u64> {
     let width = columns.len() as u64 + 1;
     let batches = rows.div_ceil(batch_rows.max(1));
-    let schema = columns.iter().try_fold(MESSAGE_OVERHEAD + 4 + FIELD_OVERHEAD, |n, c| {
-        n.checked_add(c.len() as u64)?.checked_add(FIELD_OVERHEAD)
-    })?;
+    let schema = columns
+        .iter()
+        .try_fold(MESSAGE_OVERHEAD + 4 + FIELD_OVERHEAD, |n, c| {
+            n.checked_add(c.len() as u64)?.checked_add(FIELD_OVERHEAD)
+        })?;
     let batch_message = width.checked_mul(48)?.checked_add(MESSAGE_OVERHEAD)?;
     let padding = batches.checked_mul(width)?.checked_mul(2 * ALIGNMENT)?;
     let body = rows

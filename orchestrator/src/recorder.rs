@@ -76,13 +76,25 @@ pub struct Recorder {
 impl Recorder {
     /// Creates `path` with the header, and a buffer for `rows` rows (up to 32 MiB).
     pub fn create(path: &Path, columns: &[String], rows: usize) -> Result<Recorder> {
-        Self::with_limit(Format::Csv, path, columns, rows, MAX_PENDING_VALUES as usize)
+        Self::with_limit(
+            Format::Csv,
+            path,
+            columns,
+            rows,
+            MAX_PENDING_VALUES as usize,
+        )
     }
 
     /// Creates `path` as results.arrow ([`crate::columnar`]) with the same buffer as
     /// [`Recorder::create`]: one record batch per buffer.
     pub fn create_arrow(path: &Path, columns: &[String], rows: usize) -> Result<Recorder> {
-        Self::with_limit(Format::Arrow, path, columns, rows, MAX_PENDING_VALUES as usize)
+        Self::with_limit(
+            Format::Arrow,
+            path,
+            columns,
+            rows,
+            MAX_PENDING_VALUES as usize,
+        )
     }
 
     /// A recorder writing `format` with at most `limit` values (at least one row) kept in

@@ -481,8 +481,7 @@ fn execute_full<H: Hook>(
     hook: &H,
 ) -> Result<RunReport<H::Metrics>> {
     if output.writes_files() {
-        std::fs::create_dir_all(out)
-            .with_context(|| format!("cannot create {}", out.display()))?;
+        std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     }
     if output.run_files == RunFiles::All {
         write_json(&out.join("run.json"), &run_json(plan))?;
