@@ -111,6 +111,9 @@ pub struct TuningSpec {
     /// of the refined window (even, from 2 to 64; every other point of it is the grid of half
     /// the density).
     pub refine: usize,
+    /// `refine` of the reduced study (`--quick`), whose coarse grid is coarser; absent: `refine`.
+    #[serde(default)]
+    pub quick_refine: Option<usize>,
 }
 
 /// Options of `cosim study`.
@@ -182,12 +185,18 @@ pub fn load(path: &Path) -> Result<StudySpec> {
             );
         }
     }
-    let splits = spec.tuning.refine;
-    if !(2..=64).contains(&splits) || !splits.is_multiple_of(2) {
-        bail!(
-            "{}: tuning.refine = {splits}: the steps per coarse interval must be even, from 2 to 64",
-            path.display()
-        );
+    for (key, splits) in [
+        ("refine", Some(spec.tuning.refine)),
+        ("quick_refine", spec.tuning.quick_refine),
+    ] {
+        if let Some(splits) = splits
+            && (!(2..=64).contains(&splits) || !splits.is_multiple_of(2))
+        {
+            bail!(
+                "{}: tuning.{key} = {splits}: the steps per coarse interval must be even, from 2 to 64",
+                path.display()
+            );
+        }
     }
     let refined = refined_name(&spec.tuning);
     if spec.experiments.iter().any(|e| e.name == refined) {
@@ -212,7 +221,12 @@ pub fn load(path: &Path) -> Result<StudySpec> {
 
 /// Runs the study file at `path` into `out` and writes the analysis.
 pub fn run(path: &Path, out: &Path, opts: &StudyOptions) -> Result<report::StudySummary> {
-    let spec = load(path)?;
+    let mut spec = load(path)?;
+    if opts.quick
+        && let Some(splits) = spec.tuning.quick_refine
+    {
+        spec.tuning.refine = splits;
+    }
     let base = path.parent().unwrap_or(Path::new(""));
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     // Load and validate everything before running anything.
@@ -525,5 +539,24 @@ refine = 8
             .unwrap_err()
         );
         assert!(e.contains("bogus"), "{e}");
+        for (bad, key) in [
+            ("refine = 8", "refine = 5"),
+            ("refine = 8", "refine = 66"),
+            ("refine = 8", "refine = 8\nquick_refine = 3"),
+        ] {
+            let tuning = TUNING.replace(bad, key);
+            let e = format!(
+                "{:#}",
+                load_text(&format!("{}{}{tuning}", exp("h", ""), exp("p", ""))).unwrap_err()
+            );
+            let named = key.lines().last().unwrap();
+            assert!(
+                e.contains(&format!("tuning.{named}")) && e.contains("even, from 2 to 64"),
+                "{e}"
+            );
+        }
+        let tuning = TUNING.replace("refine = 8", "refine = 8\nquick_refine = 4");
+        let spec = load_text(&format!("{}{}{tuning}", exp("h", ""), exp("p", ""))).unwrap();
+        assert_eq!((spec.tuning.refine, spec.tuning.quick_refine), (8, Some(4)));
     }
 }
