@@ -489,6 +489,10 @@ fn markdown(
         s,
         "- **n convention**: n is the impedance share (eqs. 18, 22, Fig. 16), not the admittance share of eq. 11."
     );
+    let _ = writeln!(
+        s,
+        "- **Algorithm 1's initial step** is 1e-4 m (`iter.step`), not the paper's 0.02 m (section 4.2): from the algebraic start both reach the tolerance and the exact fixed point, ours in 24 iterations and the paper's in 32, whose first step overshoots a start 0.29 mm from the solution 70-fold (`crates/hybrid` test `iterative_step_ours_and_the_papers`); `iter.step = 0.02` gives the paper's."
+    );
     s
 }
 

@@ -273,6 +273,28 @@ mod tests {
         }
     }
 
+    /// Issue 15, item 8: Algorithm 1's initial step, ours (1e-4 m) against the paper's
+    /// (0.02 m, section 4.2), at the default tol (1e-3 N/s) and iter.max (100). Both reach
+    /// tol and the exact fixed point (independent: the two linear equations of `exact`); from
+    /// the algebraic start, 0.29 mm away here, ours takes 24 iterations and the paper's 32:
+    /// its first step overshoots 70-fold and log2(0.02 / 1e-4) = 7.6 halvings follow.
+    #[test]
+    fn iterative_step_ours_and_the_papers() {
+        let i = sample();
+        let ex = exact(&i).unwrap();
+        let start = algebraic(&i, i.eq14_candidate(i.ev));
+        let run = |step: f64| {
+            let p = iterative(&i, start, 1e-3, step, 100);
+            assert!(
+                i.rate_mismatch(p.e_d, p.de_d).abs() < 1e-3,
+                "step {step}: {p:?}"
+            );
+            assert!((p.e_d - ex.e_d).abs() < 1e-8, "step {step}: {p:?}");
+            p.iterations
+        };
+        assert_eq!((run(1e-4), run(0.02)), (24, 32));
+    }
+
     /// Ott's pair: F_ADM - F_IMP = Kv dx0 (the jump the paper removes).
     #[test]
     fn ott_jump() {
