@@ -362,10 +362,8 @@ pub fn validate_for<H: Hook>(
         let r = spec(&design, index);
         let p = plan::build(scenario, fmus, &r.values, probes)
             .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
-        if index == 0 {
-            run::check_metric_keys::<H>(&p)?;
-        }
         let warnings = if index == 0 {
+            run::check_metric_keys::<H>(&p)?;
             p.warnings.clone()
         } else {
             Vec::new()

@@ -388,7 +388,7 @@ pub fn execute<H: Hook>(command: Command, global: &Global, hook: &H) -> Result<(
             let mut own: Vec<&str> = file.iter().map(String::as_str).collect();
             own.extend(plan::RUN_FILES);
             run::guard_scenario(&s, &out, &own)?;
-            let report = run::execute_traced(&p, mode(native), &out, false, traces, hook)?;
+            let report = run::execute_output(&p, mode(native), &out, false, output, hook)?;
             let shown = file
                 .as_ref()
                 .map_or(out.join("metrics.json"), |f| out.join(f));

@@ -297,6 +297,14 @@ impl Laps {
             *c = now;
         }
     }
+
+    /// Starts the next lap now, counting the time since the last boundary nowhere (the
+    /// master's own time is the loop minus the counted laps).
+    fn restart(&mut self) {
+        if let Some(c) = &mut self.last {
+            *c = Instant::now();
+        }
+    }
 }
 
 struct Runtime<'a> {
@@ -314,11 +322,10 @@ struct Runtime<'a> {
     into: Vec<LinksInto>,
     profiling: Profiling,
     laps: Laps,
-    /// Profiled seconds by instance: in fmi2DoStep, in the exchange's fmi2Get*/fmi2Set*;
-    /// and the rest of the loop, which [`Outcome::loop_seconds`] gives too.
+    /// Profiled seconds by instance: in fmi2DoStep, in the exchange's fmi2Get*/fmi2Set*
+    /// (the rest of the loop is [`Outcome::loop_seconds`] minus both).
     step_seconds: Vec<f64>,
     exchange_seconds: Vec<f64>,
-    rest_seconds: f64,
 }
 
 impl Runtime<'_> {
@@ -376,29 +383,32 @@ impl Runtime<'_> {
         }
     }
 
-    /// With [`Profiling::Exchange`], a clock read ending the time of the master's own work
-    /// (`None`) or of instance i's fmi2Get*/fmi2Set* calls (`Some(i)`).
-    fn exchange_lap(&mut self, i: Option<usize>) {
+    /// With [`Profiling::Exchange`], a clock read ending the master's own work before
+    /// instance i's fmi2Get*/fmi2Set* calls.
+    fn exchange_start(&mut self) {
         if self.profiling == Profiling::Exchange {
-            let bucket = match i {
-                Some(i) => &mut self.exchange_seconds[i],
-                None => &mut self.rest_seconds,
-            };
-            self.laps.lap(bucket);
+            self.laps.restart();
+        }
+    }
+
+    /// With [`Profiling::Exchange`], a clock read ending instance i's fmi2Get*/fmi2Set* calls.
+    fn exchange_lap(&mut self, i: usize) {
+        if self.profiling == Profiling::Exchange {
+            self.laps.lap(&mut self.exchange_seconds[i]);
         }
     }
 
     fn write(&mut self, slaves: &mut [Box<dyn Slave>], i: usize, t: f64) -> Result<()> {
-        self.exchange_lap(None);
+        self.exchange_start();
         let r = self.writes[i].write(slaves[i].as_mut());
-        self.exchange_lap(Some(i));
+        self.exchange_lap(i);
         r.map_err(|(call, f)| fail(self.plan, i, call, t, f))
     }
 
     fn read(&mut self, slaves: &mut [Box<dyn Slave>], i: usize, t: f64) -> Result<()> {
-        self.exchange_lap(None);
+        self.exchange_start();
         let r = self.reads[i].read(slaves[i].as_mut());
-        self.exchange_lap(Some(i));
+        self.exchange_lap(i);
         r.map_err(|(call, f)| fail(self.plan, i, call, t, f))
     }
 
@@ -501,7 +511,6 @@ pub fn simulate(
         laps: Laps::default(),
         step_seconds: vec![0.0; n],
         exchange_seconds: vec![0.0; n],
-        rest_seconds: 0.0,
     };
     let dims = plan
         .sources
@@ -543,7 +552,7 @@ pub fn simulate(
         next = plan.next_time(k, t);
         let mut advance = || -> std::result::Result<(), Step> {
             // With profiling, one clock read per step boundary (n + 1 per communication step).
-            rt.laps.lap(&mut rt.rest_seconds);
+            rt.laps.restart();
             match &plan.algorithm {
                 Algorithm::GaussSeidel { order } => {
                     rt.eval_sources(t);

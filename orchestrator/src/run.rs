@@ -427,7 +427,7 @@ pub fn execute<H: Hook>(
     reuse: bool,
     hook: &H,
 ) -> Result<RunReport<H::Metrics>> {
-    execute_traced(plan, mode, out, reuse, Traces::Csv, hook)
+    execute_output(plan, mode, out, reuse, Output::default(), hook)
 }
 
 /// [`execute`], writing the recorded variables as `traces` says.
@@ -441,7 +441,7 @@ pub fn execute_traced<H: Hook>(
 ) -> Result<RunReport<H::Metrics>> {
     let output = Output {
         traces,
-        run_files: RunFiles::All,
+        ..Output::default()
     };
     execute_output(plan, mode, out, reuse, output, hook)
 }

@@ -184,8 +184,15 @@ pub(super) fn missing(plan: &Plan, groups: &Groups, g: &Grids) -> Vec<((i64, i64
 
 /// The minimiser of the sum over the window and the candidates with `phases`, on every
 /// `stride`-th point of the window: the window's parabola-refined minimiser unless a
-/// candidate's sum is smaller than the window's smallest. None without a finite sum.
-fn search(plan: &Plan, groups: &Groups, phases: &[i64], stride: usize, h: f64) -> Option<f64> {
+/// candidate's sum is smaller than the window's smallest (None without a finite sum), and
+/// the window's sum.
+fn search(
+    plan: &Plan,
+    groups: &Groups,
+    phases: &[i64],
+    stride: usize,
+    h: f64,
+) -> (Option<f64>, Vec<f64>) {
     let window: Vec<i64> = plan.window.iter().step_by(stride).copied().collect();
     let sum = |deltas: &[i64]| plan.sum(groups, deltas, phases, h);
     let s = sum(&window);
@@ -202,10 +209,11 @@ fn search(plan: &Plan, groups: &Groups, phases: &[i64], stride: usize, h: f64) -
         .map(|&d| (d, sum(&[d])[0]))
         .filter(|(_, s)| s.is_finite())
         .min_by(|a, b| a.1.total_cmp(&b.1));
-    match (in_window, best_candidate) {
-        (_, Some((d, s))) if s < lowest => Some(unkey(d)),
+    let best = match (in_window, best_candidate) {
+        (_, Some((d, c))) if c < lowest => Some(unkey(d)),
         (w, _) => w,
-    }
+    };
+    (best, s)
 }
 
 /// delta_opt at one inertia with its stability check (all periods in s), as summary.json
@@ -257,14 +265,12 @@ pub(super) fn refine(plan: &Plan, costs: &Costs, g: &Grids) -> Option<Refined> {
     let groups = costs.get(&plan.m)?;
     let (first, last) = (*plan.window.first()?, *plan.window.last()?);
     let ratio = (unkey(last) / unkey(first)).powf(1.0 / (plan.window.len() - 1).max(1) as f64);
-    let n_phases = search(plan, groups, &g.phases, 1, g.h)?;
-    let doubled = search(plan, groups, &g.doubled, 1, g.h)?;
-    let half_density = search(plan, groups, &g.doubled, 2, g.h)?;
+    let n_phases = search(plan, groups, &g.phases, 1, g.h).0?;
+    let (doubled, window_sum) = search(plan, groups, &g.doubled, 1, g.h);
+    let doubled = doubled?;
+    let half_density = search(plan, groups, &g.doubled, 2, g.h).0?;
     let sum = |deltas: &[i64], phases: &[i64]| plan.sum(groups, deltas, phases, g.h);
-    let window_sum: Vec<f64> = sum(&plan.window, &g.doubled)
-        .into_iter()
-        .filter(|s| s.is_finite())
-        .collect();
+    let window_sum: Vec<f64> = window_sum.into_iter().filter(|s| s.is_finite()).collect();
     let lowest = window_sum.iter().copied().fold(f64::INFINITY, f64::min);
     let highest = window_sum.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let nearest = *plan.window.iter().min_by(|a, b| {

@@ -26,17 +26,10 @@ pub fn cost_to(h: f64, hybrid: &[f64], reference: &[f64]) -> f64 {
     cost(h, 1.0, hybrid, reference, reference)
 }
 
-/// Eq. 21 (our reading of its normalisation): the sum over the groups (environments, duty
-/// cycles) of each group's cost curve over the delta grid divided by its own mean over the
-/// grid, so that every group weighs the same whatever its scale. A group whose curve has a
-/// non-finite cost makes that delta non-finite; a group whose mean is not finite and
-/// positive is left out. Every curve has the grid's length.
-pub fn normalised_sum(curves: &[Vec<f64>]) -> Vec<f64> {
-    let scales: Vec<Option<f64>> = curves.iter().map(|c| scale(c)).collect();
-    weighted_sum(curves, &scales)
-}
-
-/// A group's scale in eq. 21: the mean of its finite costs, None unless finite and positive.
+/// A group's scale in eq. 21 (our reading of its normalisation): the mean of its finite
+/// costs over the delta grid, None unless finite and positive. Each group's curve divided by
+/// its scale ([`weighted_sum`]) weighs the same whatever its magnitude; a group without a
+/// scale is left out.
 pub fn scale(curve: &[f64]) -> Option<f64> {
     let finite: Vec<f64> = curve.iter().copied().filter(|x| x.is_finite()).collect();
     let mean = finite.iter().sum::<f64>() / finite.len().max(1) as f64;
@@ -360,6 +353,8 @@ mod tests {
     /// means (hand computation); a non-finite cost stays non-finite.
     #[test]
     fn normalised_sum_weighs_groups_equally() {
+        let normalised_sum =
+            |c: &[Vec<f64>]| weighted_sum(c, &c.iter().map(|c| scale(c)).collect::<Vec<_>>());
         let s = normalised_sum(&[vec![1.0, 2.0, 3.0], vec![300.0, 200.0, 100.0]]);
         assert_eq!(s, vec![0.5 + 1.5, 1.0 + 1.0, 1.5 + 0.5]);
         let s = normalised_sum(&[vec![1.0, f64::NAN, 3.0]]);
