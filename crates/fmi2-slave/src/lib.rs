@@ -85,6 +85,7 @@ pub mod logging;
 mod model;
 #[cfg(feature = "pack")]
 pub mod pack;
+mod resolved;
 mod scalar;
 pub mod state;
 mod twins;
