@@ -519,9 +519,13 @@ pub fn simulate(
         .max()
         .unwrap_or(0);
     rt.scratch = vec![0.0; 3 * dims];
-    outcome
-        .probes
-        .reserve(plan.probes.len() * (plan.steps as usize + 1));
+    // Touched once here, like the recorder's buffer, so that its page faults are not taken
+    // in the stepping loop.
+    let rows = usize::try_from(plan.steps).map_or(usize::MAX, |s| s.saturating_add(1));
+    let capacity = plan.probes.len().saturating_mul(rows);
+    outcome.probes.reserve(capacity);
+    outcome.probes.resize(capacity, 0.0);
+    outcome.probes.clear();
 
     let stop = |error: anyhow::Error, outcome: Outcome| Box::new(Stopped { error, outcome });
     if let Err(e) = initialize(plan, slaves, &mut rt.signals) {
