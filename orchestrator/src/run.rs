@@ -598,6 +598,10 @@ pub struct BenchMode {
     pub profiled_loop_time: f64,
     pub do_step: Vec<(String, f64)>,
     pub master: f64,
+    /// The master's share of the plain runs: their `loop_time` minus the instances' steps
+    /// of the runs profiled by steps, each less the one clock read its lap includes
+    /// (`master` includes the clock reads' cost and their pipeline stalls).
+    pub master_unprofiled: f64,
     /// Of the runs profiled with [`Profiling::Exchange`] (medians): the loop time, the
     /// seconds in each instance's fmi2Get*/fmi2Set* calls of the exchange (the FMU's side of
     /// `master`), and the master's own rest (copies, sources, recording, the clock reads).
@@ -660,6 +664,7 @@ pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Resul
             }
         }
     }
+    let clock_read = clock_read_seconds();
     let summarize = |mode: Mode| {
         type Metrics<H> = RunMetrics<<H as Hook>::Metrics>;
         let of = |p: Profiling, f: &dyn Fn(&Metrics<H>) -> f64| {
@@ -678,6 +683,9 @@ pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Resul
                 .collect()
         };
         let plain = |f: &dyn Fn(&Metrics<H>) -> f64| of(Profiling::Off, f);
+        let do_step: Vec<(String, f64)> = per_instance(Profiling::Steps, |p| &p.do_step);
+        let laps = plan.steps as f64 * plan.instances.len() as f64;
+        let steps = do_step.iter().map(|(_, s)| s).sum::<f64>() - laps * clock_read;
         BenchMode {
             wall_time: plain(&|m| m.wall_time),
             loop_time: plain(&|m| m.loop_time),
@@ -685,8 +693,9 @@ pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Resul
             real_time_factor: plain(&|m| m.real_time_factor.unwrap_or(0.0)),
             wall_real_time_factor: plain(&|m| m.wall_real_time_factor.unwrap_or(0.0)),
             profiled_loop_time: of(Profiling::Steps, &|m| m.loop_time),
-            do_step: per_instance(Profiling::Steps, |p| &p.do_step),
             master: of(Profiling::Steps, &|m| profile(m).master),
+            master_unprofiled: plain(&|m| m.loop_time) - steps,
+            do_step,
             exchange_profiled_loop_time: of(Profiling::Exchange, &|m| m.loop_time),
             exchange: per_instance(Profiling::Exchange, |p| &p.exchange),
             master_own: of(Profiling::Exchange, &|m| profile(m).master),
@@ -697,7 +706,7 @@ pub fn bench<H: Hook>(plan: &Plan, out: &Path, repeat: usize, hook: &H) -> Resul
         "steps": plan.steps,
         "simulated_time": plan.stop - plan.start,
         "repeat": repeat.max(1),
-        "clock_read": clock_read_seconds(),
+        "clock_read": clock_read,
         "fmi": fmi,
     });
     if native_ok {

@@ -95,6 +95,7 @@ pub fn run(args: &[String]) -> Result<()> {
             "wall_real_time_factor": num(&b, &["fmi", "wall_real_time_factor"])?,
             "us_per_step": { "plant": us(split("fmi", "plant")?), "controller": us(split("fmi", "controller")?),
                              "master": us(num(&b, &["fmi", "master"])?),
+                             "master_unprofiled": us(num(&b, &["fmi", "master_unprofiled"])?),
                              "master_own": us(num(&b, &["fmi", "master_own"])?),
                              "exchange_calls": us(exchange(&b)?) },
         },
