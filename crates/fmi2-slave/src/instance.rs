@@ -68,7 +68,7 @@ use crate::computed::Computed;
 use crate::ffi::Status;
 use crate::logging::{Logger, Num};
 use crate::model::{Experiment, Model, StepError};
-use crate::resolved::{Resolved, Run};
+use crate::resolved::{Resolved, Run, Seen};
 use crate::state::{Function, State};
 use crate::twins::NameSets;
 use crate::variables::{Causality, Table, Type, Value, Variable};
@@ -713,42 +713,68 @@ impl<M: Model> Instance<M> {
         let fname = self.fname(Function::GetReal);
         Self::same_length(fname, vrs.len(), out.len())?;
         self.refresh_outputs(fname)?;
-        if !self.real_gets.is(vrs) {
-            let mut gets = std::mem::take(&mut self.real_gets);
-            let resolved = gets.resolve(vrs, |k| self.real_run(fname, vrs, k));
-            self.real_gets = gets;
-            resolved?;
-        }
-        let Self {
-            table,
-            model,
-            real_gets,
-            ..
-        } = self;
-        for r in real_gets.runs() {
-            let v = &table.vars[r.var];
-            let out = &mut out[r.k..r.k + r.n];
-            if let Value::Real { lens, slice, .. } = &v.value {
-                // The next n - 1 value references are the vector's next elements.
-                match slice
-                    .as_ref()
-                    .and_then(|s| s(model).get(v.index..v.index + r.n))
-                {
-                    Some(from) => out.copy_from_slice(from),
-                    None => {
-                        for (d, o) in out.iter_mut().enumerate() {
-                            *o = *lens(model, v.index + d);
-                        }
-                    }
-                }
-            }
-        }
-        real_gets.bound();
+        let mut gets = std::mem::take(&mut self.real_gets);
+        let read = self.get_reals(fname, &mut gets, vrs, out);
+        self.real_gets = gets;
+        read?;
         // Branch-free; one test after the loop.
         if !out.iter().fold(true, |ok, x| ok & x.is_finite()) {
             return Err(self.non_finite_read(vrs, out));
         }
         Ok(Status::Ok)
+    }
+
+    /// The values of `vrs` into `out`: run by run as resolved in `gets` when the array
+    /// repeats ([`Resolved`]), else looking each run up.
+    #[inline]
+    fn get_reals(
+        &mut self,
+        fname: &str,
+        gets: &mut Resolved,
+        vrs: &[u32],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        match gets.seen(vrs) {
+            Seen::New => {
+                let mut k = 0;
+                while k < vrs.len() {
+                    let r = self.real_run(fname, vrs, k)?;
+                    self.read_run(r, out);
+                    k += r.n;
+                }
+            }
+            seen => {
+                if seen == Seen::Again {
+                    gets.resolve(|k| self.real_run(fname, vrs, k))?;
+                }
+                for &r in gets.runs() {
+                    self.read_run(r, out);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The run `r` of a get into `out[r.k..r.k + r.n]`: one slice lens call for a
+    /// [`Table::reals_slice`] vector, else one lens call per element.
+    #[inline]
+    fn read_run(&mut self, r: Run, out: &mut [f64]) {
+        let v = &self.table.vars[r.var];
+        if let Value::Real { lens, slice, .. } = &v.value {
+            let out = &mut out[r.k..r.k + r.n];
+            let model = &mut self.model;
+            match slice
+                .as_ref()
+                .and_then(|s| s(model).get(v.index..v.index + r.n))
+            {
+                Some(from) => out.copy_from_slice(from),
+                None => {
+                    for (d, o) in out.iter_mut().enumerate() {
+                        *o = *lens(model, v.index + d);
+                    }
+                }
+            }
+        }
     }
 
     /// The run of Real value references starting at position `k` of `vrs`, or why its value
@@ -840,15 +866,14 @@ impl<M: Model> Instance<M> {
         let fname = self.fname(Function::SetReal);
         Self::same_length(fname, vrs.len(), values.len())?;
         let mut sets = std::mem::take(&mut self.real_sets);
-        let done = self.set_reals(fname, &mut sets, vrs, values);
-        sets.bound();
+        let written = self.set_reals(fname, &mut sets, vrs, values);
         self.real_sets = sets;
-        done
+        written.map(|()| Status::Ok)
     }
 
-    /// [`Instance::set_real_body`] with the resolved array `sets`: every run's values checked
-    /// (finite, within the bounds) before its vector is written, so a refused value leaves
-    /// its vector as it was.
+    /// The values of `vrs` set: run by run as resolved in `sets` when the array repeats
+    /// ([`Resolved`]; their settability checked again when the state changed), else looking
+    /// each run up and checking it.
     #[inline]
     fn set_reals(
         &mut self,
@@ -856,52 +881,74 @@ impl<M: Model> Instance<M> {
         sets: &mut Resolved,
         vrs: &[u32],
         values: &[f64],
-    ) -> Result<Status, String> {
-        if !sets.is(vrs) {
-            sets.resolve(vrs, |k| self.real_run(fname, vrs, k))?;
-        }
-        if sets.settable_in != Some(self.state) {
-            // The elements of one vector share causality, variability and bounds.
-            for r in sets.runs() {
-                self.check_settable(fname, &self.table.vars[r.var])?;
-            }
-            sets.settable_in = Some(self.state);
-        }
-        for r in sets.runs() {
-            let v = &self.table.vars[r.var];
-            let xs = &values[r.k..r.k + r.n];
-            if let Value::Real {
-                lens,
-                slice,
-                min,
-                max,
-                ..
-            } = &v.value
-            {
-                // Finite and within the bounds in one comparison pair (NaN fails both).
-                let (lo, hi) = (min.unwrap_or(f64::MIN), max.unwrap_or(f64::MAX));
-                let (lo, hi) = (lo.max(f64::MIN), hi.min(f64::MAX));
-                let ok = |x: &f64| (*x >= lo) & (*x <= hi);
-                if !xs.iter().fold(true, |all, x| all & ok(x)) {
-                    let d = xs.iter().position(|x| !ok(x)).unwrap_or(0);
-                    return Err(self.rejected_real(fname, r.var + d, xs[d]));
+    ) -> Result<(), String> {
+        match sets.seen(vrs) {
+            Seen::New => {
+                let mut k = 0;
+                while k < vrs.len() {
+                    let r = self.real_run(fname, vrs, k)?;
+                    // The elements of one vector share causality, variability and bounds.
+                    self.check_settable(fname, &self.table.vars[r.var])?;
+                    self.write_run(fname, r, values)?;
+                    k += r.n;
                 }
-                let model = &mut self.model;
-                match slice
-                    .as_ref()
-                    .and_then(|s| s(model).get_mut(v.index..v.index + r.n))
-                {
-                    Some(to) => to.copy_from_slice(xs),
-                    None => {
-                        for (d, &x) in xs.iter().enumerate() {
-                            *lens(model, v.index + d) = x;
-                        }
+            }
+            seen => {
+                if seen == Seen::Again {
+                    sets.resolve(|k| self.real_run(fname, vrs, k))?;
+                }
+                if sets.settable_in != Some(self.state) {
+                    for r in sets.runs() {
+                        self.check_settable(fname, &self.table.vars[r.var])?;
+                    }
+                    sets.settable_in = Some(self.state);
+                }
+                for &r in sets.runs() {
+                    self.write_run(fname, r, values)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The run `r` of a set from `values[r.k..r.k + r.n]`, all finite and within the
+    /// variable's bounds (else refused, naming the first bad element, before anything of
+    /// the run is written).
+    #[inline]
+    fn write_run(&mut self, fname: &str, r: Run, values: &[f64]) -> Result<(), String> {
+        let v = &self.table.vars[r.var];
+        let xs = &values[r.k..r.k + r.n];
+        if let Value::Real {
+            lens,
+            slice,
+            min,
+            max,
+            ..
+        } = &v.value
+        {
+            // Finite and within the bounds in one comparison pair (NaN fails both).
+            let (lo, hi) = (min.unwrap_or(f64::MIN), max.unwrap_or(f64::MAX));
+            let (lo, hi) = (lo.max(f64::MIN), hi.min(f64::MAX));
+            let ok = |x: &f64| (*x >= lo) & (*x <= hi);
+            if !xs.iter().fold(true, |all, x| all & ok(x)) {
+                let d = xs.iter().position(|x| !ok(x)).unwrap_or(0);
+                return Err(self.rejected_real(fname, r.var + d, xs[d]));
+            }
+            let model = &mut self.model;
+            match slice
+                .as_ref()
+                .and_then(|s| s(model).get_mut(v.index..v.index + r.n))
+            {
+                Some(to) => to.copy_from_slice(xs),
+                None => {
+                    for (d, &x) in xs.iter().enumerate() {
+                        *lens(model, v.index + d) = x;
                     }
                 }
             }
-            self.after_set(r.var);
         }
-        Ok(Status::Ok)
+        self.after_set(r.var);
+        Ok(())
     }
 
     /// Why `fmi2SetReal` refused `x` for the Real variable `i`: not finite, or out of its

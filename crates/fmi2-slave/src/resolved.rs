@@ -1,8 +1,10 @@
 //! The value references of the last fmi2GetReal and of the last fmi2SetReal, resolved into
-//! runs: a master asks for the same variables at every communication step, so a call with
-//! the same array as the previous one skips the per-value lookups and, for a set in the same
-//! state as before, the settability checks. A call with another array resolves it afresh
-//! (with the errors naming the offending value reference) and keeps it instead.
+//! runs once they repeat: a master asks for the same variables at every communication step,
+//! so the second call with an array resolves it and every further call with it skips the
+//! per-value lookups and, for a set in the same state as before, the settability checks. A
+//! call with another array is served value by value as without this (with the errors naming
+//! the offending value reference), and only remembered: a master that changes its arrays
+//! on every call pays a comparison and a copy of the array, not a resolution.
 
 use crate::state::State;
 
@@ -15,48 +17,71 @@ pub(crate) struct Run {
     pub n: usize,
 }
 
-/// One resolved value-reference array.
+/// How a call's array compares with the last one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Seen {
+    /// Another array (now remembered): serve it value by value.
+    New,
+    /// The last array again, not resolved yet: resolve it.
+    Again,
+    /// The last array again, resolved: serve its runs.
+    Resolved,
+}
+
+/// The last array of one call, and its runs once resolved.
 #[derive(Default)]
 pub(crate) struct Resolved {
     vrs: Vec<u32>,
+    /// Empty until resolved ([`Resolved::resolve`]).
     runs: Vec<Run>,
     /// A set's runs were all found settable in this state (`None`: not checked yet).
     pub settable_in: Option<State>,
 }
 
 impl Resolved {
-    /// The longest array kept after its call: a longer one is resolved for its call only.
+    /// The longest array remembered: a longer one is served value by value every time.
     pub const MAX_KEPT: usize = 1 << 12;
 
-    /// Whether `vrs` is the array resolved last (an empty one never is).
+    /// Compares `vrs` with the last array; remembers it when it is another (and not longer
+    /// than [`Resolved::MAX_KEPT`]).
     #[inline]
-    pub fn is(&self, vrs: &[u32]) -> bool {
-        !self.runs.is_empty() && self.vrs.as_slice() == vrs
+    pub fn seen(&mut self, vrs: &[u32]) -> Seen {
+        if !vrs.is_empty() && self.vrs.as_slice() == vrs {
+            if self.runs.is_empty() {
+                Seen::Again
+            } else {
+                Seen::Resolved
+            }
+        } else {
+            self.runs.clear();
+            self.settable_in = None;
+            self.vrs.clear();
+            if vrs.len() <= Self::MAX_KEPT {
+                self.vrs.extend_from_slice(vrs);
+            }
+            Seen::New
+        }
     }
 
-    /// Resolves `vrs` into runs: `next(k)` is the run starting at position `k` (or why its
-    /// value reference is refused). On an error nothing stays resolved.
+    /// Resolves the remembered array into runs: `next(k)` is the run starting at position
+    /// `k` (or why its value reference is refused). On an error the array is forgotten.
     pub fn resolve(
         &mut self,
-        vrs: &[u32],
         mut next: impl FnMut(usize) -> Result<Run, String>,
     ) -> Result<(), String> {
-        self.clear();
         let mut k = 0;
-        while k < vrs.len() {
+        while k < self.vrs.len() {
             match next(k) {
                 Ok(r) => {
-                    debug_assert!(r.k == k && r.n >= 1);
                     self.runs.push(r);
-                    k += r.n;
+                    k += r.n.max(1);
                 }
                 Err(e) => {
-                    self.clear();
+                    self.forget();
                     return Err(e);
                 }
             }
         }
-        self.vrs.extend_from_slice(vrs);
         Ok(())
     }
 
@@ -65,15 +90,8 @@ impl Resolved {
         &self.runs
     }
 
-    /// After the call: forgets an array longer than [`Resolved::MAX_KEPT`], memory included.
-    #[inline]
-    pub fn bound(&mut self) {
-        if self.vrs.len() > Self::MAX_KEPT {
-            *self = Resolved::default();
-        }
-    }
-
-    fn clear(&mut self) {
+    /// Forgets the array (a call with it failed: the next one starts afresh).
+    pub fn forget(&mut self) {
         self.vrs.clear();
         self.runs.clear();
         self.settable_in = None;
@@ -84,52 +102,48 @@ impl Resolved {
 mod tests {
     use super::*;
 
-    /// Runs of 3 and 1 over [10, 11, 12, 20]: a repeated array is recognised, another or a
-    /// shorter one is not, and a refused value reference leaves nothing resolved.
+    fn runs(k: usize) -> Result<Run, String> {
+        Ok(Run {
+            var: k,
+            k,
+            n: if k == 0 { 3 } else { 1 },
+        })
+    }
+
+    /// [10, 11, 12, 20]: new, then again (resolved into runs of 3 and 1), then served; another
+    /// or a shorter array is new; a refused value reference forgets the array.
     #[test]
-    fn resolves_once_and_forgets_on_error() {
+    fn an_array_is_resolved_when_it_repeats() {
         let vrs = [10, 11, 12, 20];
         let mut r = Resolved::default();
-        assert!(!r.is(&vrs));
-        r.resolve(&vrs, |k| {
-            Ok(Run {
-                var: k,
-                k,
-                n: if k == 0 { 3 } else { 1 },
-            })
-        })
-        .unwrap();
-        assert!(r.is(&vrs));
-        assert!(!r.is(&vrs[..3]));
-        assert!(!r.is(&[10, 11, 12, 21]));
+        assert_eq!(r.seen(&vrs), Seen::New);
+        assert_eq!(r.seen(&vrs), Seen::Again);
+        r.resolve(runs).unwrap();
         assert_eq!(
             r.runs(),
             &[Run { var: 0, k: 0, n: 3 }, Run { var: 3, k: 3, n: 1 }]
         );
         r.settable_in = Some(State::StepComplete);
-        let e = r.resolve(&vrs, |k| {
-            if k == 0 {
-                Ok(Run { var: 0, k, n: 3 })
-            } else {
-                Err("no".into())
-            }
-        });
-        assert_eq!(e, Err("no".to_string()));
-        assert!(!r.is(&vrs));
+        assert_eq!(r.seen(&vrs), Seen::Resolved);
+        assert_eq!(r.settable_in, Some(State::StepComplete));
+        assert_eq!(r.seen(&vrs[..3]), Seen::New);
         assert!(r.runs().is_empty());
         assert_eq!(r.settable_in, None);
-        assert!(!r.is(&[]));
+        assert_eq!(r.seen(&vrs[..3]), Seen::Again);
+        let refused = r.resolve(|k| if k == 0 { Err("no".into()) } else { runs(k) });
+        assert_eq!(refused, Err("no".to_string()));
+        assert_eq!(r.seen(&vrs[..3]), Seen::New);
+        assert_eq!(r.seen(&[]), Seen::New);
+        assert_eq!(r.seen(&[]), Seen::New);
     }
 
-    /// An array longer than MAX_KEPT is not kept after its call.
+    /// An array longer than MAX_KEPT is never remembered.
     #[test]
     fn long_arrays_are_not_kept() {
         let vrs: Vec<u32> = (0..Resolved::MAX_KEPT as u32 + 1).collect();
         let mut r = Resolved::default();
-        r.resolve(&vrs, |k| Ok(Run { var: k, k, n: 1 })).unwrap();
-        assert!(r.is(&vrs));
-        r.bound();
-        assert!(!r.is(&vrs));
-        assert_eq!(r.vrs.capacity(), 0);
+        assert_eq!(r.seen(&vrs), Seen::New);
+        assert_eq!(r.seen(&vrs), Seen::New);
+        assert!(r.vrs.is_empty());
     }
 }

@@ -175,7 +175,7 @@ fn repeated_arrays_equal_fresh_calls() {
     let mut i = Instance::<Vectors>::instantiate("v", &guid, None, Logger::silent("v")).unwrap();
     i.setup_experiment(None, 0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
-    let (params, inputs) = ([41, 42, 1], [1, 2, 3, 4, 11, 12]);
+    let params = [41, 42, 1];
     i.set_real(&params, &[3.0, 4.0, 0.5]).unwrap();
     i.set_real(&params, &[5.0, 6.0, 0.25]).unwrap();
     i.exit_initialization_mode().unwrap();
@@ -191,27 +191,23 @@ fn repeated_arrays_equal_fresh_calls() {
         [5.0, 6.0, 0.25],
         "nothing written"
     );
-    // fmi2Error ends the instance: a fresh one for the rest.
+    // fmi2Error ends the instance: a fresh one for the rest. Its arrays are new in the first
+    // round, resolved in the second and served from their runs from the third on.
     let mut i = stepping();
-    for round in 0..3 {
+    let inputs = [1, 2, 3, 4, 11, 12, 13, 14];
+    for round in 0..4 {
         let x = f64::from(round);
-        i.set_real(&inputs, &[x, x + 1.0, x + 2.0, x + 3.0, x + 4.0, x + 5.0])
-            .unwrap();
-        i.set_real(&[13, 14], &[x + 6.0, x + 7.0]).unwrap();
+        let u: Vec<f64> = (0..8).map(|j| x + f64::from(j)).collect();
+        i.set_real(&inputs, &u).unwrap();
         i.do_step(x * 0.1, 0.1).unwrap();
-        let y = get(&mut i, &[21, 22, 23, 24]);
-        let z = get(&mut i, &[34, 31]);
-        assert_eq!(get(&mut i, &[21, 22, 23, 24]), y);
-        assert_eq!(
-            y,
-            [
-                x * (x + 4.0),
-                (x + 1.0) * (x + 5.0),
-                (x + 2.0) * (x + 6.0),
-                (x + 3.0) * (x + 7.0)
-            ]
-        );
-        assert_eq!(z, [x + 3.0 + x + 7.0, x + x + 4.0]);
+        let y: Vec<f64> = (0..4).map(|j| u[j] * u[j + 4]).collect();
+        let z = [u[3] + u[7], u[0] + u[4]];
+        for _ in 0..3 {
+            assert_eq!(get(&mut i, &[21, 22, 23, 24]), y, "round {round}");
+        }
+        for _ in 0..3 {
+            assert_eq!(get(&mut i, &[34, 31]), z, "round {round}");
+        }
     }
     // A refused array (vr 5 is no variable) is not kept: after fmi2Reset the instance
     // resolves the parameters' array afresh, and checks it again in each state.
