@@ -18,8 +18,8 @@
 //! 8. `torque`: panda mode tau (eq. 3) + null space, rate limit, saturation;
 //! 9. `check_results`: the outputs and the state are finite.
 //!
-//! Steps 3-9 work on a copy of the state, committed with the outputs only after step 9: a
-//! rejected tick changes nothing. Steps 7 and 8 are independent (8 reads F_CTRL and the robot
+//! Steps 3-9 advance the state in place and the outputs are committed only after step 9; a
+//! rejected tick restores the state copied before step 3, so it changes nothing. Steps 7 and 8 are independent (8 reads F_CTRL and the robot
 //! terms, 7 the errors and F_env).
 
 use nalgebra::{Matrix6, Rotation3, Vector3, Vector6};
@@ -462,10 +462,34 @@ impl Controller {
         self.check_tick(u, dt)?;
         let robot = self.robot_terms(u)?;
         let r0 = self.r0.of(u.x0[3], u.x0[4], u.x0[5]);
-        let p = &self.params;
-        let mut next = self.state; // work on a copy, committed at the end (State is Copy)
+        // Steps 3-9 advance the state in place; a rejected tick restores this copy (one copy
+        // of the state per tick instead of a working copy in and out).
+        let before = self.state;
+        let result = self.advance(u, &robot, r0, dt);
+        match result {
+            Ok(out) => {
+                self.outputs = out;
+                Ok(&self.outputs)
+            }
+            Err(e) => {
+                self.state = before;
+                Err(e)
+            }
+        }
+    }
+
+    /// Steps 3-9 on `self.state`, the outputs of the tick when they and the state are finite
+    /// (the state may then be half advanced: [`Controller::tick`] restores it).
+    fn advance(
+        &mut self,
+        u: &Inputs,
+        robot: &Robot,
+        r0: Rotation3<f64>,
+        dt: f64,
+    ) -> Result<Outputs, TickError> {
+        let (p, next) = (&self.params, &mut self.state);
         next.gains_in_force(p, dt);
-        let imp = next.impedance(p, u, &robot, r0, dt);
+        let imp = next.impedance(p, u, robot, r0, dt);
         let mut out = Outputs {
             x: robot.x,
             mx: robot.mx.diagonal(),
@@ -473,17 +497,14 @@ impl Controller {
             time: next.time,
             ..Outputs::default()
         };
-        let events = next.stiffness_and_clocks(p, u, &robot, &imp.e, dt, &mut out);
+        let events = next.stiffness_and_clocks(p, u, robot, &imp.e, dt, &mut out);
         next.laws(p, u, &imp, &events, dt, &mut out);
         next.advance_virtual_states(u, &imp, dt);
         next.torque(p, &self.data, robot.jt_pinv.as_ref(), u, dt, &mut out);
-        check_results(&out, &next)?;
-
+        check_results(&out, next)?;
         next.time += dt;
         next.started = true;
-        self.state = next;
-        self.outputs = out;
-        Ok(&self.outputs)
+        Ok(out)
     }
 
     /// Step 1: dt finite and > 0, the inputs the robot mode uses finite (Mx_in > 0).

@@ -69,13 +69,26 @@ impl<const N: usize> Cholesky<N> {
         x
     }
 
-    /// Solves `A X = B` in place (`B` becomes `X`).
+    /// Solves `A X = B` in place (`B` becomes `X`): forward substitution with `L`, then
+    /// backward with `L^T`. Rows outermost: each entry sees the same operations in the same
+    /// order as a column-by-column solve (the same result bit for bit), while the columns'
+    /// independent chains of divisions overlap (1.26x faster for the 6 x 7 solve of
+    /// `(J J^T)^-1 J`; for a few columns, as in the dynamically consistent diagonal, the
+    /// column-by-column [`forward_substitution`] is faster).
     #[inline]
     pub(crate) fn solve_mut<const M: usize>(&self, b: &mut SMatrix<f64, N, M>) {
         let l = &self.l;
-        for c in 0..M {
-            forward_substitution(l, b, c);
-            for i in (0..N).rev() {
+        for i in 0..N {
+            for c in 0..M {
+                let mut s = b[(i, c)];
+                for k in 0..i {
+                    s -= l[(i, k)] * b[(k, c)];
+                }
+                b[(i, c)] = s / l[(i, i)];
+            }
+        }
+        for i in (0..N).rev() {
+            for c in 0..M {
                 let mut s = b[(i, c)];
                 for k in i + 1..N {
                     s -= l[(k, i)] * b[(k, c)];
