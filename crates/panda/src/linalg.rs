@@ -199,6 +199,34 @@ impl<const N: usize> LltFactor<N> {
         }
         x
     }
+
+    /// `A^-1 b` within rounding of [`LltFactor::solve`] (not nalgebra's bits), shaped for the
+    /// latency of the substitutions, a chain in which every unknown waits for the previous
+    /// ones: each row multiplies by the reciprocal pivot `1 / L_ii` (the N divisions are
+    /// independent of each other and off the chain) instead of dividing, and the backward
+    /// substitution subtracts the newest unknown last. 1.07x faster a plant step
+    /// (BENCHMARKS.md, 2026-12-15).
+    #[inline]
+    pub fn solve_reciprocal(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
+        let l = &self.l;
+        let inv = SVector::<f64, N>::from_fn(|i, _| 1.0 / l[(i, i)]);
+        let mut x = *b;
+        for i in 0..N {
+            let mut s = x[i];
+            for k in 0..i {
+                s -= l[(i, k)] * x[k];
+            }
+            x[i] = s * inv[i];
+        }
+        for i in (0..N).rev() {
+            let mut s = x[i];
+            for k in (i + 1..N).rev() {
+                s -= l[(k, i)] * x[k];
+            }
+            x[i] = s * inv[i];
+        }
+        x
+    }
 }
 
 #[cfg(test)]
@@ -240,5 +268,34 @@ mod tests {
             assert!(LltFactor::new(&bad).is_none());
             assert!(nalgebra::Cholesky::new(bad).is_none());
         }
+    }
+
+    /// `solve_reciprocal` against `solve` (nalgebra's order) on the same factors: within a
+    /// few units in the last place relative to the solution (the mass matrix is well
+    /// conditioned, condition numbers below 1e4 along the path), and an SPD system's residual
+    /// at rounding level; refusals are those of the factorisation.
+    #[test]
+    fn reciprocal_solve_is_solve_within_rounding() {
+        let model = crate::Panda::gaz2019();
+        let mut data = crate::Data::new(&model);
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut differs = false;
+        for _ in 0..200 {
+            let q = crate::Vector7::from_fn(|_, _| 2.0 * next());
+            let a = crate::crba(&model, &mut data, &q).unwrap().clone_owned();
+            let b = SVector::<f64, 7>::from_fn(|_, _| next());
+            let f = LltFactor::new(&a).unwrap();
+            let (x, y) = (f.solve(&b), f.solve_reciprocal(&b));
+            differs |= x != y;
+            assert!((x - y).amax() <= 1e-12 * x.amax(), "{x} vs {y}");
+            assert!((a * y - b).amax() <= 1e-12 * (a.amax() * y.amax()), "residual {}", a * y - b);
+        }
+        assert!(differs, "a different operation order gives different bits somewhere");
     }
 }

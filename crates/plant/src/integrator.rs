@@ -36,7 +36,8 @@ pub fn arm_terms(
 
 /// The joint accelerations from the terms [`arm_terms`] left in `data` and its factor `mass`
 /// of M: q'' = M^-1 (tau + J^T F_env - C q' - g - tau_f(q')), `tau` being all applied joint
-/// torque.
+/// torque. The solve is [`MassFactor::solve_reciprocal`]: each stage of the step waits for
+/// it, so its latency is the step's.
 pub fn arm_acceleration(
     model: &Panda,
     data: &Data,
@@ -50,7 +51,7 @@ pub fn arm_acceleration(
     if friction {
         rhs -= panda::friction(model, dq);
     }
-    mass.solve(&rhs)
+    mass.solve_reciprocal(&rhs)
 }
 
 /// One step of length `h` of the explicit midpoint rule for x'' = a(t, x, x'):
