@@ -3,10 +3,14 @@
 
 use nalgebra::{SMatrix, SVector};
 
-/// Lower-triangular Cholesky factor of a symmetric positive definite `N x N` matrix.
+/// Lower-triangular Cholesky factor of a symmetric positive definite `N x N` matrix, with the
+/// reciprocals of its pivots (which the factorisation computes anyway and the solves multiply
+/// by).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Cholesky<const N: usize> {
     l: SMatrix<f64, N, N>,
+    /// `1 / L_ii`.
+    inv: SVector<f64, N>,
 }
 
 impl<const N: usize> Cholesky<N> {
@@ -14,6 +18,7 @@ impl<const N: usize> Cholesky<N> {
     #[inline]
     pub(crate) fn new(a: &SMatrix<f64, N, N>) -> Option<Self> {
         let mut l = SMatrix::<f64, N, N>::zeros();
+        let mut inv_diag = SVector::<f64, N>::zeros();
         for j in 0..N {
             let mut d = a[(j, j)];
             for k in 0..j {
@@ -26,6 +31,7 @@ impl<const N: usize> Cholesky<N> {
             let ljj = d.sqrt();
             l[(j, j)] = ljj;
             let inv = 1.0 / ljj;
+            inv_diag[j] = inv;
             for i in j + 1..N {
                 let mut s = a[(i, j)];
                 for k in 0..j {
@@ -34,7 +40,7 @@ impl<const N: usize> Cholesky<N> {
                 l[(i, j)] = s * inv;
             }
         }
-        Some(Cholesky { l })
+        Some(Cholesky { l, inv: inv_diag })
     }
 
     /// Smallest over largest squared pivot `L_ii^2`: a cheap singularity indicator (each pivot
@@ -70,30 +76,29 @@ impl<const N: usize> Cholesky<N> {
     }
 
     /// Solves `A X = B` in place (`B` becomes `X`): forward substitution with `L`, then
-    /// backward with `L^T`. Rows outermost: each entry sees the same operations in the same
-    /// order as a column-by-column solve (the same result bit for bit), while the columns'
-    /// independent chains of divisions overlap (1.26x faster for the 6 x 7 solve of
-    /// `(J J^T)^-1 J`; for a few columns, as in the dynamically consistent diagonal, the
-    /// column-by-column [`forward_substitution`] is faster).
+    /// backward with `L^T`, multiplying by the reciprocal pivots and subtracting the newest
+    /// unknown last (the shortest chain of dependent operations). Rows outermost, so the
+    /// columns' independent chains overlap (for the 6 x 7 solve of `(J J^T)^-1 J`, 1.7x
+    /// faster than column by column with divisions; BENCHMARKS.md, 2026-12-15).
     #[inline]
     pub(crate) fn solve_mut<const M: usize>(&self, b: &mut SMatrix<f64, N, M>) {
-        let l = &self.l;
+        let (l, inv) = (&self.l, &self.inv);
         for i in 0..N {
             for c in 0..M {
                 let mut s = b[(i, c)];
                 for k in 0..i {
                     s -= l[(i, k)] * b[(k, c)];
                 }
-                b[(i, c)] = s / l[(i, i)];
+                b[(i, c)] = s * inv[i];
             }
         }
         for i in (0..N).rev() {
             for c in 0..M {
                 let mut s = b[(i, c)];
-                for k in i + 1..N {
+                for k in (i + 1..N).rev() {
                     s -= l[(k, i)] * b[(k, c)];
                 }
-                b[(i, c)] = s / l[(i, i)];
+                b[(i, c)] = s * inv[i];
             }
         }
     }
