@@ -78,29 +78,13 @@ impl<const N: usize> Cholesky<N> {
     /// Solves `A X = B` in place (`B` becomes `X`): forward substitution with `L`, then
     /// backward with `L^T`, multiplying by the reciprocal pivots and subtracting the newest
     /// unknown last (the shortest chain of dependent operations). Rows outermost, so the
-    /// columns' independent chains overlap (for the 6 x 7 solve of `(J J^T)^-1 J`, 1.7x
+    /// columns' independent chains overlap (for the 6 x 7 solve of `(J J^T)^-1 J`, 1.4x
     /// faster than column by column with divisions; BENCHMARKS.md, 2026-12-15).
     #[inline]
     pub(crate) fn solve_mut<const M: usize>(&self, b: &mut SMatrix<f64, N, M>) {
         let (l, inv) = (&self.l, &self.inv);
-        for i in 0..N {
-            for c in 0..M {
-                let mut s = b[(i, c)];
-                for k in 0..i {
-                    s -= l[(i, k)] * b[(k, c)];
-                }
-                b[(i, c)] = s * inv[i];
-            }
-        }
-        for i in (0..N).rev() {
-            for c in 0..M {
-                let mut s = b[(i, c)];
-                for k in (i + 1..N).rev() {
-                    s -= l[(k, i)] * b[(k, c)];
-                }
-                b[(i, c)] = s * inv[i];
-            }
-        }
+        forward_substitution_reciprocal(l, inv, b);
+        backward_substitution_reciprocal(l, inv, b);
     }
 
     /// `A^-1 B`.
@@ -132,6 +116,47 @@ pub(crate) fn forward_substitution<const N: usize, const M: usize>(
             s -= l[(i, k)] * b[(k, c)];
         }
         b[(i, c)] = s / l[(i, i)];
+    }
+}
+
+/// Forward substitution in every column of `b`, `b <- L^-1 b`, with `inv` = the reciprocals
+/// `1 / L_ii` of the pivots: each row multiplied by its reciprocal instead of divided by the
+/// pivot (within rounding of [`forward_substitution`]), the newest unknown subtracted last, and
+/// rows outermost, so the columns' independent chains overlap.
+#[inline]
+pub(crate) fn forward_substitution_reciprocal<const N: usize, const M: usize>(
+    l: &SMatrix<f64, N, N>,
+    inv: &SVector<f64, N>,
+    b: &mut SMatrix<f64, N, M>,
+) {
+    for i in 0..N {
+        for c in 0..M {
+            let mut s = b[(i, c)];
+            for k in 0..i {
+                s -= l[(i, k)] * b[(k, c)];
+            }
+            b[(i, c)] = s * inv[i];
+        }
+    }
+}
+
+/// Backward substitution with `L^T` in every column of `b`, `b <- L^-T b`, as
+/// [`forward_substitution_reciprocal`]: reciprocal pivots, the newest unknown subtracted
+/// last, rows outermost.
+#[inline]
+pub(crate) fn backward_substitution_reciprocal<const N: usize, const M: usize>(
+    l: &SMatrix<f64, N, N>,
+    inv: &SVector<f64, N>,
+    b: &mut SMatrix<f64, N, M>,
+) {
+    for i in (0..N).rev() {
+        for c in 0..M {
+            let mut s = b[(i, c)];
+            for k in (i + 1..N).rev() {
+                s -= l[(k, i)] * b[(k, c)];
+            }
+            b[(i, c)] = s * inv[i];
+        }
     }
 }
 
@@ -216,20 +241,8 @@ impl<const N: usize> LltFactor<N> {
         let l = &self.l;
         let inv = SVector::<f64, N>::from_fn(|i, _| 1.0 / l[(i, i)]);
         let mut x = *b;
-        for i in 0..N {
-            let mut s = x[i];
-            for k in 0..i {
-                s -= l[(i, k)] * x[k];
-            }
-            x[i] = s * inv[i];
-        }
-        for i in (0..N).rev() {
-            let mut s = x[i];
-            for k in (i + 1..N).rev() {
-                s -= l[(k, i)] * x[k];
-            }
-            x[i] = s * inv[i];
-        }
+        forward_substitution_reciprocal(l, &inv, &mut x);
+        backward_substitution_reciprocal(l, &inv, &mut x);
         x
     }
 }
