@@ -252,6 +252,16 @@ mod tests {
     use super::*;
     use nalgebra::{SMatrix, SVector};
 
+    /// Seeded uniform deviates in [-0.5, 0.5) (xorshift64).
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
+
     /// Reference: `nalgebra::Cholesky`, whose operation order `LltFactor` follows: the same
     /// factor and the same solution bit for bit on the Panda's mass matrix along a path and
     /// on random SPD matrices, and the same refusals.
@@ -259,13 +269,7 @@ mod tests {
     fn llt_factor_is_nalgebra_bit_for_bit() {
         let model = crate::Panda::gaz2019();
         let mut data = crate::Data::new(&model);
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = uniform(0x9e37_79b9_7f4a_7c15);
         for k in 0..200 {
             let a: SMatrix<f64, 7, 7> = if k % 2 == 0 {
                 let q = crate::Vector7::from_fn(|_, _| 2.0 * next());
@@ -288,21 +292,14 @@ mod tests {
         }
     }
 
-    /// `solve_reciprocal` against `solve` (nalgebra's order) on the same factors: within a
-    /// few units in the last place relative to the solution (the mass matrix is well
-    /// conditioned, condition numbers below 1e4 along the path), and an SPD system's residual
-    /// at rounding level; refusals are those of the factorisation.
+    /// `solve_reciprocal` against `solve` (nalgebra's order) on the same factors of the
+    /// Panda's mass matrix at random configurations: within 1e-12 relative to the solution,
+    /// a residual at rounding level, and different bits somewhere (another operation order).
     #[test]
     fn reciprocal_solve_is_solve_within_rounding() {
         let model = crate::Panda::gaz2019();
         let mut data = crate::Data::new(&model);
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = uniform(0x2545_f491_4f6c_dd1d);
         let mut differs = false;
         for _ in 0..200 {
             let q = crate::Vector7::from_fn(|_, _| 2.0 * next());
