@@ -19,8 +19,8 @@
 //! 9. `check_results`: the outputs and the state are finite.
 //!
 //! Steps 3-9 advance the state in place and the outputs are committed only after step 9; a
-//! rejected tick restores the state copied before step 3, so it changes nothing. Steps 7 and 8 are independent (8 reads F_CTRL and the robot
-//! terms, 7 the errors and F_env).
+//! rejected tick restores the state copied before step 3, so it changes nothing. Steps 7 and
+//! 8 are independent (8 reads F_CTRL and the robot terms, 7 the errors and F_env).
 
 use nalgebra::{Matrix6, Rotation3, Vector3, Vector6};
 use panda::{Data, Matrix6x7, Panda, PandaError};
@@ -465,8 +465,7 @@ impl Controller {
         // Steps 3-9 advance the state in place; a rejected tick restores this copy (one copy
         // of the state per tick instead of a working copy in and out).
         let before = self.state;
-        let result = self.advance(u, &robot, r0, dt);
-        match result {
+        match self.advance(u, &robot, r0, dt) {
             Ok(out) => {
                 self.outputs = out;
                 Ok(&self.outputs)

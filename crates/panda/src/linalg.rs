@@ -234,8 +234,8 @@ impl<const N: usize> LltFactor<N> {
     /// latency of the substitutions, a chain in which every unknown waits for the previous
     /// ones: each row multiplies by the reciprocal pivot `1 / L_ii` (the N divisions are
     /// independent of each other and off the chain) instead of dividing, and the backward
-    /// substitution subtracts the newest unknown last. 1.07x faster a plant step
-    /// (BENCHMARKS.md, 2026-12-15).
+    /// substitution subtracts the newest unknown last (the plant's stage solve 1.5x faster,
+    /// BENCHMARKS.md, 2026-12-15).
     #[inline]
     pub fn solve_reciprocal(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
         let l = &self.l;
@@ -309,8 +309,15 @@ mod tests {
             let (x, y) = (f.solve(&b), f.solve_reciprocal(&b));
             differs |= x != y;
             assert!((x - y).amax() <= 1e-12 * x.amax(), "{x} vs {y}");
-            assert!((a * y - b).amax() <= 1e-12 * (a.amax() * y.amax()), "residual {}", a * y - b);
+            assert!(
+                (a * y - b).amax() <= 1e-12 * (a.amax() * y.amax()),
+                "residual {}",
+                a * y - b
+            );
         }
-        assert!(differs, "a different operation order gives different bits somewhere");
+        assert!(
+            differs,
+            "a different operation order gives different bits somewhere"
+        );
     }
 }
