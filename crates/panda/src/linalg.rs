@@ -3,10 +3,14 @@
 
 use nalgebra::{SMatrix, SVector};
 
-/// Lower-triangular Cholesky factor of a symmetric positive definite `N x N` matrix.
+/// Lower-triangular Cholesky factor of a symmetric positive definite `N x N` matrix, with the
+/// reciprocals of its pivots (which the factorisation computes anyway and the solves multiply
+/// by).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Cholesky<const N: usize> {
     l: SMatrix<f64, N, N>,
+    /// `1 / L_ii`.
+    inv: SVector<f64, N>,
 }
 
 impl<const N: usize> Cholesky<N> {
@@ -14,6 +18,7 @@ impl<const N: usize> Cholesky<N> {
     #[inline]
     pub(crate) fn new(a: &SMatrix<f64, N, N>) -> Option<Self> {
         let mut l = SMatrix::<f64, N, N>::zeros();
+        let mut inv_diag = SVector::<f64, N>::zeros();
         for j in 0..N {
             let mut d = a[(j, j)];
             for k in 0..j {
@@ -26,6 +31,7 @@ impl<const N: usize> Cholesky<N> {
             let ljj = d.sqrt();
             l[(j, j)] = ljj;
             let inv = 1.0 / ljj;
+            inv_diag[j] = inv;
             for i in j + 1..N {
                 let mut s = a[(i, j)];
                 for k in 0..j {
@@ -34,7 +40,7 @@ impl<const N: usize> Cholesky<N> {
                 l[(i, j)] = s * inv;
             }
         }
-        Some(Cholesky { l })
+        Some(Cholesky { l, inv: inv_diag })
     }
 
     /// Smallest over largest squared pivot `L_ii^2`: a cheap singularity indicator (each pivot
@@ -69,20 +75,16 @@ impl<const N: usize> Cholesky<N> {
         x
     }
 
-    /// Solves `A X = B` in place (`B` becomes `X`).
+    /// Solves `A X = B` in place (`B` becomes `X`): forward substitution with `L`, then
+    /// backward with `L^T`, multiplying by the reciprocal pivots and subtracting the newest
+    /// unknown last (the shortest chain of dependent operations). Rows outermost, so the
+    /// columns' independent chains overlap (for the 6 x 7 solve of `(J J^T)^-1 J`, 1.4x
+    /// faster than column by column with divisions; BENCHMARKS.md, 2026-12-15).
     #[inline]
     pub(crate) fn solve_mut<const M: usize>(&self, b: &mut SMatrix<f64, N, M>) {
-        let l = &self.l;
-        for c in 0..M {
-            forward_substitution(l, b, c);
-            for i in (0..N).rev() {
-                let mut s = b[(i, c)];
-                for k in i + 1..N {
-                    s -= l[(k, i)] * b[(k, c)];
-                }
-                b[(i, c)] = s / l[(i, i)];
-            }
-        }
+        let (l, inv) = (&self.l, &self.inv);
+        forward_substitution_reciprocal(l, inv, b);
+        backward_substitution_reciprocal(l, inv, b);
     }
 
     /// `A^-1 B`.
@@ -114,6 +116,47 @@ pub(crate) fn forward_substitution<const N: usize, const M: usize>(
             s -= l[(i, k)] * b[(k, c)];
         }
         b[(i, c)] = s / l[(i, i)];
+    }
+}
+
+/// Forward substitution in every column of `b`, `b <- L^-1 b`, with `inv` = the reciprocals
+/// `1 / L_ii` of the pivots: each row multiplied by its reciprocal instead of divided by the
+/// pivot (within rounding of [`forward_substitution`]), the newest unknown subtracted last, and
+/// rows outermost, so the columns' independent chains overlap.
+#[inline]
+pub(crate) fn forward_substitution_reciprocal<const N: usize, const M: usize>(
+    l: &SMatrix<f64, N, N>,
+    inv: &SVector<f64, N>,
+    b: &mut SMatrix<f64, N, M>,
+) {
+    for i in 0..N {
+        for c in 0..M {
+            let mut s = b[(i, c)];
+            for k in 0..i {
+                s -= l[(i, k)] * b[(k, c)];
+            }
+            b[(i, c)] = s * inv[i];
+        }
+    }
+}
+
+/// Backward substitution with `L^T` in every column of `b`, `b <- L^-T b`, as
+/// [`forward_substitution_reciprocal`]: reciprocal pivots, the newest unknown subtracted
+/// last, rows outermost.
+#[inline]
+pub(crate) fn backward_substitution_reciprocal<const N: usize, const M: usize>(
+    l: &SMatrix<f64, N, N>,
+    inv: &SVector<f64, N>,
+    b: &mut SMatrix<f64, N, M>,
+) {
+    for i in (0..N).rev() {
+        for c in 0..M {
+            let mut s = b[(i, c)];
+            for k in (i + 1..N).rev() {
+                s -= l[(k, i)] * b[(k, c)];
+            }
+            b[(i, c)] = s * inv[i];
+        }
     }
 }
 
@@ -186,12 +229,38 @@ impl<const N: usize> LltFactor<N> {
         }
         x
     }
+
+    /// `A^-1 b` within rounding of [`LltFactor::solve`] (not nalgebra's bits), shaped for the
+    /// latency of the substitutions, a chain in which every unknown waits for the previous
+    /// ones: each row multiplies by the reciprocal pivot `1 / L_ii` (the N divisions are
+    /// independent of each other and off the chain) instead of dividing, and the backward
+    /// substitution subtracts the newest unknown last (the plant's stage solve 1.5x faster,
+    /// BENCHMARKS.md, 2026-12-15).
+    #[inline]
+    pub fn solve_reciprocal(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
+        let l = &self.l;
+        let inv = SVector::<f64, N>::from_fn(|i, _| 1.0 / l[(i, i)]);
+        let mut x = *b;
+        forward_substitution_reciprocal(l, &inv, &mut x);
+        backward_substitution_reciprocal(l, &inv, &mut x);
+        x
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use nalgebra::{SMatrix, SVector};
+
+    /// Seeded uniform deviates in [-0.5, 0.5) (xorshift64).
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
 
     /// Reference: `nalgebra::Cholesky`, whose operation order `LltFactor` follows: the same
     /// factor and the same solution bit for bit on the Panda's mass matrix along a path and
@@ -200,13 +269,7 @@ mod tests {
     fn llt_factor_is_nalgebra_bit_for_bit() {
         let model = crate::Panda::gaz2019();
         let mut data = crate::Data::new(&model);
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = uniform(0x9e37_79b9_7f4a_7c15);
         for k in 0..200 {
             let a: SMatrix<f64, 7, 7> = if k % 2 == 0 {
                 let q = crate::Vector7::from_fn(|_, _| 2.0 * next());
@@ -227,5 +290,34 @@ mod tests {
             assert!(LltFactor::new(&bad).is_none());
             assert!(nalgebra::Cholesky::new(bad).is_none());
         }
+    }
+
+    /// `solve_reciprocal` against `solve` (nalgebra's order) on the same factors of the
+    /// Panda's mass matrix at random configurations: within 1e-12 relative to the solution,
+    /// a residual at rounding level, and different bits somewhere (another operation order).
+    #[test]
+    fn reciprocal_solve_is_solve_within_rounding() {
+        let model = crate::Panda::gaz2019();
+        let mut data = crate::Data::new(&model);
+        let mut next = uniform(0x2545_f491_4f6c_dd1d);
+        let mut differs = false;
+        for _ in 0..200 {
+            let q = crate::Vector7::from_fn(|_, _| 2.0 * next());
+            let a = crate::crba(&model, &mut data, &q).unwrap().clone_owned();
+            let b = SVector::<f64, 7>::from_fn(|_, _| next());
+            let f = LltFactor::new(&a).unwrap();
+            let (x, y) = (f.solve(&b), f.solve_reciprocal(&b));
+            differs |= x != y;
+            assert!((x - y).amax() <= 1e-12 * x.amax(), "{x} vs {y}");
+            assert!(
+                (a * y - b).amax() <= 1e-12 * (a.amax() * y.amax()),
+                "residual {}",
+                a * y - b
+            );
+        }
+        assert!(
+            differs,
+            "a different operation order gives different bits somewhere"
+        );
     }
 }
