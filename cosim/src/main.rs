@@ -8,6 +8,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod allocator;
 mod compat;
 use orchestrator::cli::{self, Global};
 use orchestrator::native;
@@ -60,6 +61,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    allocator::configure_for_batches();
     let args = Cli::parse();
     native::register::<hybrid_controller::HybridController>();
     native::register::<panda_environment::PandaEnvironment>();
