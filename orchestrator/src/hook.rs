@@ -93,17 +93,7 @@ impl<'a> Probes<'a> {
     /// Every probed variable of instance `instance` (an index into `plan.instances`): its
     /// name and series, in probe order.
     pub fn of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Vec<f64>)> + '_ {
-        let skip = self
-            .plan
-            .instances
-            .get(instance)
-            .map_or(0, |i| i.name.len() + 1);
-        self.plan
-            .probes
-            .iter()
-            .enumerate()
-            .filter(move |(_, (_, slot))| slot.instance == instance)
-            .map(move |(k, (full, _))| (&full[skip..], self.column(k)))
+        probes_of(self.plan, instance).map(move |(k, name)| (name, self.column(k)))
     }
 
     /// The series of probe `k` (an index into [`Plan::probes`]).
@@ -115,15 +105,75 @@ impl<'a> Probes<'a> {
     /// The series of variable `name` of instance `instance` (an index into
     /// `plan.instances`), when it was probed.
     pub fn series(&self, instance: usize, name: &str) -> Option<Vec<f64>> {
-        let inst = self.plan.instances.get(instance)?;
-        let full = format!("{}.{name}", inst.name);
-        let k = self
-            .plan
-            .probes
-            .iter()
-            .position(|(n, slot)| slot.instance == instance && *n == full)?;
-        Some(self.column(k))
+        Some(self.column(probe_index(self.plan, instance, name)?))
     }
+
+    /// Every series at once ([`Columns`]): one pass over the rows instead of one per series.
+    pub fn columns(&self) -> Columns<'a> {
+        let width = self.plan.probes.len();
+        let rows = self.rows();
+        let mut data = vec![0.0; width * rows];
+        for (r, row) in self.data.chunks_exact(width.max(1)).take(rows).enumerate() {
+            for (k, &x) in row.iter().enumerate() {
+                data[k * rows + r] = x;
+            }
+        }
+        Columns {
+            plan: self.plan,
+            rows,
+            data,
+        }
+    }
+}
+
+/// The probe values of a run by series (column-major: series k is rows `k * rows ..
+/// (k + 1) * rows`), borrowed by the hook's metrics without a copy per series; the same
+/// values as [`Probes::column`].
+#[derive(Clone, Debug)]
+pub struct Columns<'a> {
+    plan: &'a Plan,
+    rows: usize,
+    data: Vec<f64>,
+}
+
+impl<'a> Columns<'a> {
+    /// The series of probe `k` (an index into [`Plan::probes`]).
+    pub fn column(&self, k: usize) -> &[f64] {
+        &self.data[k * self.rows..(k + 1) * self.rows]
+    }
+
+    /// [`Probes::of`], borrowed.
+    pub fn of(&self, instance: usize) -> impl Iterator<Item = (&'a str, &[f64])> + '_ {
+        probes_of(self.plan, instance).map(move |(k, name)| (name, self.column(k)))
+    }
+
+    /// [`Probes::series`], borrowed.
+    pub fn series(&self, instance: usize, name: &str) -> Option<&[f64]> {
+        Some(self.column(probe_index(self.plan, instance, name)?))
+    }
+}
+
+/// The probes of instance `instance`: their indices into [`Plan::probes`] and their names
+/// without the instance's.
+fn probes_of(plan: &Plan, instance: usize) -> impl Iterator<Item = (usize, &str)> + '_ {
+    let skip = plan
+        .instances
+        .get(instance)
+        .map_or(0, |i| i.name.len() + 1);
+    plan.probes
+        .iter()
+        .enumerate()
+        .filter(move |(_, (_, slot))| slot.instance == instance)
+        .map(move |(k, (full, _))| (k, &full[skip..]))
+}
+
+/// The index into [`Plan::probes`] of variable `name` of instance `instance`.
+fn probe_index(plan: &Plan, instance: usize, name: &str) -> Option<usize> {
+    let inst = plan.instances.get(instance)?;
+    let full = format!("{}.{name}", inst.name);
+    plan.probes
+        .iter()
+        .position(|(n, slot)| slot.instance == instance && *n == full)
 }
 
 /// The header and the fields of one summary struct, as summary.csv writes them (the csv

@@ -550,17 +550,16 @@ fn execute_full<H: Hook>(
         checks: Vec::new(),
         metrics: hook.metrics(plan, &probes),
     };
-    let json = serde_json::to_value(&m).expect("metrics serialize");
-    let times: Vec<f64> = if plan.checks.is_empty() {
-        Vec::new()
-    } else {
-        plan.times().collect()
-    };
-    m.checks = plan
-        .checks
-        .iter()
-        .map(|c| check::evaluate(c, |k| times[k], |k| probes.column(k), &json))
-        .collect();
+    if !plan.checks.is_empty() {
+        // The checks read metrics.json's keys: the metrics as JSON, once per run with checks.
+        let json = serde_json::to_value(&m).expect("metrics serialize");
+        let times: Vec<f64> = plan.times().collect();
+        m.checks = plan
+            .checks
+            .iter()
+            .map(|c| check::evaluate(c, |k| times[k], |k| probes.column(k), &json))
+            .collect();
+    }
     if output.run_files == RunFiles::All {
         write_json(&out.join("metrics.json"), &m)?;
     }

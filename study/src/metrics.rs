@@ -176,20 +176,23 @@ fn has_output(fmu: &Fmu, name: &str) -> bool {
         .is_some_and(|v| v.causality == Causality::Output)
 }
 
-/// The controller outputs the metrics read: `tau.rate_limited`, `p`, `adm`, `F_ctrl`,
-/// `F_imp`, `dF_jump`, `tau`.
+/// The controller outputs the metrics read: `p`, `adm`, `F_ctrl`, `F_imp`, `dF_jump`, and
+/// `tau.rate_limited` when the controller counts its rate-limited ticks, else `tau` (from
+/// which [`evaluate`] counts them).
 fn controller_probes(fmu: &Fmu) -> Vec<String> {
     let mut out = Vec::new();
-    if has_output(fmu, "tau.rate_limited") {
+    let counted = has_output(fmu, "tau.rate_limited");
+    if counted {
         out.push("tau.rate_limited".to_string());
     }
+    let tau = if counted { 0 } else { 7 };
     for (base, n) in [
         ("p", 6),
         ("adm", 6),
         ("F_ctrl", 6),
         ("F_imp", 6),
         ("dF_jump", 6),
-        ("tau", 7),
+        ("tau", tau),
     ] {
         for i in 1..=n {
             let name = format!("{base}[{i}]");
@@ -215,16 +218,17 @@ fn rate_max(plan: &Plan, controller: usize) -> Option<f64> {
     }
 }
 
-/// The probed series a run's metrics are computed from, by variable name.
+/// The probed series a run's metrics are computed from, by variable name (borrowed from the
+/// run's probes, [`orchestrator::hook::Columns`]).
 #[derive(Clone, Debug, Default)]
-pub struct Signals {
+pub struct Signals<'a> {
     /// The communication step h.
     pub step: f64,
     /// Controller outputs (`p[1]`, `adm[1]`, `F_ctrl[1]`, `F_imp[1]`, `dF_jump[1]`,
     /// `tau[1]`, `tau.rate_limited`).
-    pub controller: HashMap<String, Vec<f64>>,
+    pub controller: HashMap<&'a str, &'a [f64]>,
     /// The plant's `F_ext[1..6]` (None where it has no such output).
-    pub plant_f_ext: [Option<Vec<f64>>; 6],
+    pub plant_f_ext: [Option<&'a [f64]>; 6],
     /// The controller's `tau.rate_max`.
     pub rate_max: Option<f64>,
 }
@@ -255,16 +259,18 @@ impl Hook for SwitchMetrics {
                 .iter()
                 .map(|i| i.fmu.description.model_identifier.as_str())
         };
+        let columns = probes.columns();
         let mut s = Signals {
             step: probes.step(),
             ..Signals::default()
         };
         if let Some(c) = ids().position(|id| id == CONTROLLER) {
-            s.controller = probes.of(c).map(|(n, v)| (n.to_string(), v)).collect();
+            s.controller = columns.of(c).collect();
             s.rate_max = rate_max(plan, c);
         }
         if let Some(p) = ids().position(|id| id == PLANT) {
-            s.plant_f_ext = std::array::from_fn(|i| probes.series(p, &format!("F_ext[{}]", i + 1)));
+            s.plant_f_ext =
+                std::array::from_fn(|i| columns.series(p, &format!("F_ext[{}]", i + 1)));
         }
         evaluate(&s)
     }
@@ -306,7 +312,8 @@ pub fn evaluate(sig: &Signals) -> Metrics {
     let h = sig.step;
     let get = |base: &str, i: usize| {
         sig.controller
-            .get(&format!("{base}[{i}]"))
+            .get(format!("{base}[{i}]").as_str())
+            .copied()
             .filter(|v| !v.is_empty())
     };
     let mut m = Metrics::default();
@@ -350,7 +357,7 @@ pub fn evaluate(sig: &Signals) -> Metrics {
             );
             m.model_rate_mismatch[i] = finite(model);
         }
-        if let Some(fe) = sig.plant_f_ext[i].as_deref().filter(|v| !v.is_empty()) {
+        if let Some(fe) = sig.plant_f_ext[i].filter(|v| !v.is_empty()) {
             let (mut force, mut rate) = (None, None);
             for &k in switch_rows.iter().filter(|&&k| k >= 2 && k < fe.len()) {
                 // Rows k + 1 ..= k + window: driven by the window's admittance commands.
@@ -380,7 +387,7 @@ pub fn evaluate(sig: &Signals) -> Metrics {
     m.contact_force_mismatch_max = max_of(&m.contact_force_mismatch);
     m.contact_force_rate_mismatch_max = max_of(&m.contact_force_rate_mismatch);
 
-    if let Some(fz) = &sig.plant_f_ext[Z]
+    if let Some(fz) = sig.plant_f_ext[Z]
         && let Some(&last) = fz.last()
     {
         m.force_final = finite(Some(last));
@@ -396,12 +403,13 @@ pub fn evaluate(sig: &Signals) -> Metrics {
     if let Some(counter) = sig
         .controller
         .get("tau.rate_limited")
+        .copied()
         .filter(|v| !v.is_empty())
     {
         // The controller counts rate-limited joint-ticks itself (cumulative output).
         m.torque_rate_saturations = Some((counter[counter.len() - 1] - counter[0]) as u64);
     } else if let Some(rmax) = sig.rate_max {
-        let taus: Vec<&Vec<f64>> = (1..=7).filter_map(|j| get("tau", j)).collect();
+        let taus: Vec<&[f64]> = (1..=7).filter_map(|j| get("tau", j)).collect();
         if !taus.is_empty() {
             let limit = rmax * h * (1.0 - 1e-9);
             let n: usize = taus
@@ -423,13 +431,10 @@ mod tests {
     use super::*;
     use orchestrator::hook::summary_fields;
 
-    fn signals(pairs: &[(&str, Vec<f64>)]) -> Signals {
+    fn signals<'a>(pairs: &'a [(&'a str, Vec<f64>)]) -> Signals<'a> {
         Signals {
             step: 0.5,
-            controller: pairs
-                .iter()
-                .map(|(k, v)| (k.to_string(), v.clone()))
-                .collect(),
+            controller: pairs.iter().map(|(k, v)| (*k, v.as_slice())).collect(),
             ..Signals::default()
         }
     }
@@ -451,7 +456,7 @@ mod tests {
     /// Hand-computed series (the module documentation's definitions).
     #[test]
     fn rms_switch_mismatches_overshoot_and_saturations() {
-        let mut s = signals(&[
+        let pairs = [
             ("p[1]", vec![3.0, -4.0, 0.0, 0.0]),
             // Switches at rows 2 and 5; the second has one admittance row only.
             ("adm[3]", vec![0.0, 0.0, 1.0, 1.0, 0.0, 1.0]),
@@ -460,9 +465,11 @@ mod tests {
             ("dF_jump[3]", vec![0.0, 0.0, -7.0, -7.0, -7.0, 3.0]),
             ("tau[1]", vec![0.0, 1.0, 1.5, 2.5]),
             ("tau[2]", vec![0.0, 0.0, 1.0, 1.0]),
-        ]);
+        ];
+        let mut s = signals(&pairs);
         s.rate_max = Some(2.0); // limit per step: 2 * 0.5 = 1
-        s.plant_f_ext[Z] = Some(vec![0.0, 6.0, 10.0, 12.0, 8.0]);
+        let fz = [0.0, 6.0, 10.0, 12.0, 8.0];
+        s.plant_f_ext[Z] = Some(&fz);
         let m = evaluate(&s);
         assert_eq!(m.rms_p[0], Some((25.0f64 / 4.0).sqrt()));
         assert_eq!(m.rms_p[1], None);
@@ -489,8 +496,8 @@ mod tests {
         assert_eq!(row[6], "2");
         assert_eq!(row[9], "7.0");
         // The controller's own counter wins when it exists.
-        s.controller
-            .insert("tau.rate_limited".into(), vec![0.0, 0.0, 4.0, 7.0]);
+        let counter = [0.0, 0.0, 4.0, 7.0];
+        s.controller.insert("tau.rate_limited", &counter);
         assert_eq!(evaluate(&s).torque_rate_saturations, Some(7));
     }
 
@@ -498,10 +505,11 @@ mod tests {
     /// have done), while the switches are still counted.
     #[test]
     fn no_mismatch_without_the_impedance_candidate() {
-        let s = signals(&[
+        let pairs = [
             ("adm[3]", vec![0.0, 1.0, 1.0]),
             ("F_ctrl[3]", vec![0.0, 1.0, 4.0]),
-        ]);
+        ];
+        let s = signals(&pairs);
         let m = evaluate(&s);
         assert_eq!(m.switches[Z], Some(1));
         assert_eq!(
