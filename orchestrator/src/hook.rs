@@ -93,87 +93,119 @@ impl<'a> Probes<'a> {
     /// Every probed variable of instance `instance` (an index into `plan.instances`): its
     /// name and series, in probe order.
     pub fn of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Vec<f64>)> + '_ {
-        probes_of(self.plan, instance).map(move |(k, name)| (name, self.column(k)))
+        self.views_of(instance).map(|(name, v)| (name, v.to_vec()))
     }
 
     /// The series of probe `k` (an index into [`Plan::probes`]).
     pub fn column(&self, k: usize) -> Vec<f64> {
-        let width = self.plan.probes.len();
-        self.data.chunks_exact(width).map(|row| row[k]).collect()
+        self.view(k).to_vec()
     }
 
     /// The series of variable `name` of instance `instance` (an index into
     /// `plan.instances`), when it was probed.
     pub fn series(&self, instance: usize, name: &str) -> Option<Vec<f64>> {
-        Some(self.column(probe_index(self.plan, instance, name)?))
+        self.find(instance, name).map(|v| v.to_vec())
     }
 
-    /// Every series at once ([`Columns`]): one pass over the rows instead of one per series.
-    pub fn columns(&self) -> Columns<'a> {
-        let width = self.plan.probes.len();
-        let rows = self.rows();
-        let mut data = vec![0.0; width * rows];
-        for (r, row) in self.data.chunks_exact(width.max(1)).take(rows).enumerate() {
-            for (k, &x) in row.iter().enumerate() {
-                data[k * rows + r] = x;
-            }
+    /// [`Probes::column`] without a copy: a view of probe `k`'s values in the rows.
+    pub fn view(&self, k: usize) -> Series<'a> {
+        Series {
+            data: self.data,
+            width: self.plan.probes.len(),
+            k,
+            rows: self.rows(),
         }
-        Columns {
-            plan: self.plan,
-            rows,
-            data,
-        }
+    }
+
+    /// [`Probes::of`] without copies.
+    pub fn views_of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Series<'a>)> + '_ {
+        let plan = self.plan;
+        let skip = plan
+            .instances
+            .get(instance)
+            .map_or(0, |i| i.name.len() + 1);
+        plan.probes
+            .iter()
+            .enumerate()
+            .filter(move |(_, (_, slot))| slot.instance == instance)
+            .map(move |(k, (full, _))| (&full[skip..], self.view(k)))
+    }
+
+    /// [`Probes::series`] without a copy.
+    pub fn find(&self, instance: usize, name: &str) -> Option<Series<'a>> {
+        let inst = self.plan.instances.get(instance)?;
+        let full = format!("{}.{name}", inst.name);
+        let k = self
+            .plan
+            .probes
+            .iter()
+            .position(|(n, slot)| slot.instance == instance && *n == full)?;
+        Some(self.view(k))
     }
 }
 
-/// The probe values of a run by series (column-major: series k is rows `k * rows ..
-/// (k + 1) * rows`), borrowed by the hook's metrics without a copy per series; the same
-/// values as [`Probes::column`].
-#[derive(Clone, Debug)]
-pub struct Columns<'a> {
-    plan: &'a Plan,
+/// One probe's series as a view into a run's row-major probe values (every `width`-th value
+/// from `k`, `rows` of them), or into a plain slice ([`Series::from`]): the values of
+/// [`Probes::column`] without copying them.
+#[derive(Clone, Copy, Debug)]
+pub struct Series<'a> {
+    data: &'a [f64],
+    width: usize,
+    k: usize,
     rows: usize,
-    data: Vec<f64>,
 }
 
-impl<'a> Columns<'a> {
-    /// The series of probe `k` (an index into [`Plan::probes`]).
-    pub fn column(&self, k: usize) -> &[f64] {
-        &self.data[k * self.rows..(k + 1) * self.rows]
-    }
-
-    /// [`Probes::of`], borrowed.
-    pub fn of(&self, instance: usize) -> impl Iterator<Item = (&'a str, &[f64])> + '_ {
-        probes_of(self.plan, instance).map(move |(k, name)| (name, self.column(k)))
-    }
-
-    /// [`Probes::series`], borrowed.
-    pub fn series(&self, instance: usize, name: &str) -> Option<&[f64]> {
-        Some(self.column(probe_index(self.plan, instance, name)?))
+impl<'a> From<&'a [f64]> for Series<'a> {
+    fn from(values: &'a [f64]) -> Series<'a> {
+        Series {
+            data: values,
+            width: 1,
+            k: 0,
+            rows: values.len(),
+        }
     }
 }
 
-/// The probes of instance `instance`: their indices into [`Plan::probes`] and their names
-/// without the instance's.
-fn probes_of(plan: &Plan, instance: usize) -> impl Iterator<Item = (usize, &str)> + '_ {
-    let skip = plan
-        .instances
-        .get(instance)
-        .map_or(0, |i| i.name.len() + 1);
-    plan.probes
-        .iter()
-        .enumerate()
-        .filter(move |(_, (_, slot))| slot.instance == instance)
-        .map(move |(k, (full, _))| (k, &full[skip..]))
+impl<'a> Series<'a> {
+    pub fn len(&self) -> usize {
+        self.rows
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.rows == 0
+    }
+
+    /// The value of row `j`, if there is one.
+    pub fn get(&self, j: usize) -> Option<f64> {
+        (j < self.rows).then(|| self.data[j * self.width + self.k])
+    }
+
+    pub fn last(&self) -> Option<f64> {
+        self.rows.checked_sub(1).and_then(|j| self.get(j))
+    }
+
+    /// The values in row order.
+    pub fn iter(&self) -> impl Iterator<Item = f64> + 'a {
+        let data = self.data.get(self.k..).unwrap_or_default();
+        data.iter().step_by(self.width.max(1)).take(self.rows).copied()
+    }
+
+    pub fn to_vec(&self) -> Vec<f64> {
+        self.iter().collect()
+    }
 }
 
-/// The index into [`Plan::probes`] of variable `name` of instance `instance`.
-fn probe_index(plan: &Plan, instance: usize, name: &str) -> Option<usize> {
-    let inst = plan.instances.get(instance)?;
-    let full = format!("{}.{name}", inst.name);
-    plan.probes
-        .iter()
-        .position(|(n, slot)| slot.instance == instance && *n == full)
+impl std::ops::Index<usize> for Series<'_> {
+    type Output = f64;
+    /// Row `j`'s value; panics when `j >= len()`, like a slice.
+    fn index(&self, j: usize) -> &f64 {
+        assert!(
+            j < self.rows,
+            "row {j} of a series of {} rows",
+            self.rows
+        );
+        &self.data[j * self.width + self.k]
+    }
 }
 
 /// The header and the fields of one summary struct, as summary.csv writes them (the csv

@@ -111,7 +111,10 @@ fn output_at(text: &str, path: &Path) -> Option<String> {
 
 /// The line (from 1) of a byte offset of `text`.
 fn line_of(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].matches('\n').count() + 1
+    // Bytes, not chars: a newline byte is always a newline (UTF-8), and the byte count
+    // vectorizes (every plan of a sweep names the lines of its connections and sources).
+    let before = &text.as_bytes()[..offset.min(text.len())];
+    before.iter().filter(|&&b| b == b'\n').count() + 1
 }
 
 /// Each check with the `file:line` of its span in `text`.

@@ -45,7 +45,7 @@ use std::sync::Arc;
 use fmi2_slave::{Model, Scalar};
 use orchestrator::description::Causality;
 use orchestrator::fmu::Fmu;
-use orchestrator::hook::{Hook, Probes};
+use orchestrator::hook::{Hook, Probes, Series};
 use orchestrator::plan::Plan;
 use orchestrator::scenario::Scenario;
 use serde::{Deserialize, Serialize};
@@ -218,17 +218,17 @@ fn rate_max(plan: &Plan, controller: usize) -> Option<f64> {
     }
 }
 
-/// The probed series a run's metrics are computed from, by variable name (borrowed from the
-/// run's probes, [`orchestrator::hook::Columns`]).
+/// The probed series a run's metrics are computed from, by variable name (views of the run's
+/// probes, [`Series`]).
 #[derive(Clone, Debug, Default)]
 pub struct Signals<'a> {
     /// The communication step h.
     pub step: f64,
     /// Controller outputs (`p[1]`, `adm[1]`, `F_ctrl[1]`, `F_imp[1]`, `dF_jump[1]`,
     /// `tau[1]`, `tau.rate_limited`).
-    pub controller: HashMap<&'a str, &'a [f64]>,
+    pub controller: HashMap<&'a str, Series<'a>>,
     /// The plant's `F_ext[1..6]` (None where it has no such output).
-    pub plant_f_ext: [Option<&'a [f64]>; 6],
+    pub plant_f_ext: [Option<Series<'a>>; 6],
     /// The controller's `tau.rate_max`.
     pub rate_max: Option<f64>,
 }
@@ -259,18 +259,17 @@ impl Hook for SwitchMetrics {
                 .iter()
                 .map(|i| i.fmu.description.model_identifier.as_str())
         };
-        let columns = probes.columns();
         let mut s = Signals {
             step: probes.step(),
             ..Signals::default()
         };
         if let Some(c) = ids().position(|id| id == CONTROLLER) {
-            s.controller = columns.of(c).collect();
+            s.controller = probes.views_of(c).collect();
             s.rate_max = rate_max(plan, c);
         }
         if let Some(p) = ids().position(|id| id == PLANT) {
             s.plant_f_ext =
-                std::array::from_fn(|i| columns.series(p, &format!("F_ext[{}]", i + 1)));
+                std::array::from_fn(|i| probes.find(p, &format!("F_ext[{}]", i + 1)));
         }
         evaluate(&s)
     }
@@ -353,7 +352,7 @@ pub fn evaluate(sig: &Signals) -> Metrics {
                 switch_rows
                     .iter()
                     .filter_map(|&k| df.get(k))
-                    .map(|x| x.abs()),
+                    .map(f64::abs),
             );
             m.model_rate_mismatch[i] = finite(model);
         }
@@ -388,7 +387,7 @@ pub fn evaluate(sig: &Signals) -> Metrics {
     m.contact_force_rate_mismatch_max = max_of(&m.contact_force_rate_mismatch);
 
     if let Some(fz) = sig.plant_f_ext[Z]
-        && let Some(&last) = fz.last()
+        && let Some(last) = fz.last()
     {
         m.force_final = finite(Some(last));
         if last.abs() >= 1e-9 {
@@ -409,14 +408,15 @@ pub fn evaluate(sig: &Signals) -> Metrics {
         // The controller counts rate-limited joint-ticks itself (cumulative output).
         m.torque_rate_saturations = Some((counter[counter.len() - 1] - counter[0]) as u64);
     } else if let Some(rmax) = sig.rate_max {
-        let taus: Vec<&[f64]> = (1..=7).filter_map(|j| get("tau", j)).collect();
+        let taus: Vec<Series> = (1..=7).filter_map(|j| get("tau", j)).collect();
         if !taus.is_empty() {
             let limit = rmax * h * (1.0 - 1e-9);
             let n: usize = taus
                 .iter()
                 .map(|t| {
-                    t.windows(2)
-                        .filter(|w| (w[1] - w[0]).abs() >= limit)
+                    t.iter()
+                        .zip(t.iter().skip(1))
+                        .filter(|(a, b)| (b - a).abs() >= limit)
                         .count()
                 })
                 .sum();
@@ -434,7 +434,7 @@ mod tests {
     fn signals<'a>(pairs: &'a [(&'a str, Vec<f64>)]) -> Signals<'a> {
         Signals {
             step: 0.5,
-            controller: pairs.iter().map(|(k, v)| (*k, v.as_slice())).collect(),
+            controller: pairs.iter().map(|(k, v)| (*k, v.as_slice().into())).collect(),
             ..Signals::default()
         }
     }
@@ -469,7 +469,7 @@ mod tests {
         let mut s = signals(&pairs);
         s.rate_max = Some(2.0); // limit per step: 2 * 0.5 = 1
         let fz = [0.0, 6.0, 10.0, 12.0, 8.0];
-        s.plant_f_ext[Z] = Some(&fz);
+        s.plant_f_ext[Z] = Some(fz.as_slice().into());
         let m = evaluate(&s);
         assert_eq!(m.rms_p[0], Some((25.0f64 / 4.0).sqrt()));
         assert_eq!(m.rms_p[1], None);
@@ -497,7 +497,7 @@ mod tests {
         assert_eq!(row[9], "7.0");
         // The controller's own counter wins when it exists.
         let counter = [0.0, 0.0, 4.0, 7.0];
-        s.controller.insert("tau.rate_limited", &counter);
+        s.controller.insert("tau.rate_limited", counter.as_slice().into());
         assert_eq!(evaluate(&s).torque_rate_saturations, Some(7));
     }
 
