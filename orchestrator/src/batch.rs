@@ -264,6 +264,41 @@ pub fn runs(design: &Design) -> Vec<RunSpec> {
     (0..total).map(|index| spec(design, index)).collect()
 }
 
+/// The plans of a sweep's runs: [`plan::Template::build`] from run 0's plan, or
+/// [`plan::build`] when run 0 has none (its error is then [`validate_for`]'s).
+struct Plans<'a> {
+    scenario: &'a Scenario,
+    fmus: &'a [Arc<Fmu>],
+    probes: &'a [(usize, String)],
+    template: Option<plan::Template>,
+}
+
+impl<'a> Plans<'a> {
+    fn new(
+        scenario: &'a Scenario,
+        fmus: &'a [Arc<Fmu>],
+        design: &Design,
+        probes: &'a [(usize, String)],
+    ) -> Plans<'a> {
+        let first = count(design).is_ok_and(|n| n > 0).then(|| spec(design, 0));
+        let template = first.and_then(|r| plan::Template::new(scenario, fmus, &r.values, probes).ok());
+        Plans {
+            scenario,
+            fmus,
+            probes,
+            template,
+        }
+    }
+
+    /// The plan of the run with the swept values `values`.
+    fn build(&self, values: &[(String, Toml)]) -> Result<plan::Plan> {
+        match &self.template {
+            Some(t) => t.build(self.scenario, self.fmus, values, self.probes),
+            None => plan::build(self.scenario, self.fmus, values, self.probes),
+        }
+    }
+}
+
 /// A sweep checked before it starts ([`validate`]).
 #[derive(Clone, Debug)]
 pub struct Checked {
@@ -356,11 +391,13 @@ pub fn validate_for<H: Hook>(
     let mut run_memory_bytes = 0;
     let mut selected = 0;
     let mut warnings = Vec::new();
+    let plans = Plans::new(scenario, fmus, &design, probes);
     // One run's plan and, for a run of the subset, its estimate checked against one run's
     // limits; run 0 also gives the warnings and checks the metric keys.
     let check = |index: usize| -> Result<(Option<run::Estimate>, Vec<String>)> {
         let r = spec(&design, index);
-        let p = plan::build(scenario, fmus, &r.values, probes)
+        let p = plans
+            .build(&r.values)
             .with_context(|| format!("sweep run {} ({})", r.index, r.name))?;
         let warnings = if index == 0 {
             run::check_metric_keys::<H>(&p)?;
@@ -581,12 +618,13 @@ pub fn sweep_limited<H: Hook>(
         pool = build_pool(jobs)?;
     }
     type Row<M> = (usize, String, Option<String>, Option<RunMetrics<M>>);
+    let plans = Plans::new(scenario, fmus, &design, &probes);
     let rows: Vec<Row<H::Metrics>> = pool.install(|| {
         selected
             .par_iter()
             .map(|r| {
                 let dir = out.join("runs").join(format!("{:04}-{}", r.index, r.name));
-                let result = plan::build(scenario, fmus, &r.values, &probes).and_then(|p| {
+                let result = plans.build(&r.values).and_then(|p| {
                     run::execute_output(&p, opts.mode, &dir, opts.reuse, output, hook)
                 });
                 let mut values: Vec<String> = vec![r.index.to_string(), csv_field(&r.name)];

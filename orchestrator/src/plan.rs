@@ -117,7 +117,7 @@ pub struct StartValue {
     pub value: Scalar,
 }
 
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub struct PlannedInstance {
     pub name: String,
     pub fmu: Arc<Fmu>,
@@ -190,7 +190,7 @@ impl Algorithm {
 }
 
 /// The fully resolved run.
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub struct Plan {
     pub start: f64,
     pub stop: f64,
@@ -682,6 +682,17 @@ fn start_values(
             start_value(&mut instances[i], &mut given, i, &key, &value, &what, p);
         }
     }
+    swept_start_values(overrides, instances, &mut given, p);
+    given
+}
+
+/// The sweep's values (`"instance.variable" = value`) as start values, after the scenario's.
+fn swept_start_values(
+    overrides: &[(String, Toml)],
+    instances: &mut [PlannedInstance],
+    given: &mut Given,
+    p: &mut Problems,
+) {
     for (key, value) in overrides {
         let what = format!("sweep.\"{key}\"");
         match VarRef::parse(key) {
@@ -690,12 +701,62 @@ fn start_values(
                 None => p.push(format!("{what}: no instance `{}`", r.instance)),
                 Some(i) => {
                     let local = key.split_once('.').map(|x| x.1).unwrap_or_default();
-                    start_value(&mut instances[i], &mut given, i, local, value, &what, p);
+                    start_value(&mut instances[i], given, i, local, value, &what, p);
                 }
             },
         }
     }
-    given
+}
+
+/// The plans of a sweep's runs from the plan of one of them. A run's swept values enter its
+/// plan only as start values ([`swept_start_values`]), and every other check of [`build`]
+/// depends on their keys, not their values (which key gave a start value). So the plan of a
+/// run with the template's keys, in the same order, is the template's with those start
+/// values replaced, the same element of `starts` each, when its values are valid start
+/// values. A run with other keys, or with a value [`swept_start_values`] refuses, is built
+/// anew (so its error is [`build`]'s, every problem that value causes downstream included).
+#[derive(Clone, Debug)]
+pub struct Template {
+    plan: Plan,
+    keys: Vec<String>,
+}
+
+impl Template {
+    /// The template of the run with `overrides` ([`build`]'s arguments).
+    pub fn new(
+        scenario: &Scenario,
+        fmus: &[Arc<Fmu>],
+        overrides: &[(String, Toml)],
+        probes: &[(usize, String)],
+    ) -> Result<Template> {
+        Ok(Template {
+            plan: build(scenario, fmus, overrides, probes)?,
+            keys: overrides.iter().map(|(k, _)| k.clone()).collect(),
+        })
+    }
+
+    /// [`build`] of the run with `overrides` (of the scenario, FMUs and probes the template
+    /// was built with).
+    pub fn build(
+        &self,
+        scenario: &Scenario,
+        fmus: &[Arc<Fmu>],
+        overrides: &[(String, Toml)],
+        probes: &[(usize, String)],
+    ) -> Result<Plan> {
+        let same_keys = overrides.len() == self.keys.len()
+            && overrides.iter().zip(&self.keys).all(|((k, _), t)| k == t);
+        if !same_keys {
+            return build(scenario, fmus, overrides, probes);
+        }
+        let mut plan = self.plan.clone();
+        let mut p = Problems::default();
+        swept_start_values(overrides, &mut plan.instances, &mut Given::new(), &mut p);
+        if !p.0.is_empty() {
+            return build(scenario, fmus, overrides, probes);
+        }
+        Ok(plan)
+    }
 }
 
 /// One start-value key (`k`, `q[1..3]`, ...) of instance `i`: settable, well typed; a later
