@@ -281,7 +281,8 @@ impl<'a> Plans<'a> {
         probes: &'a [(usize, String)],
     ) -> Plans<'a> {
         let first = count(design).is_ok_and(|n| n > 0).then(|| spec(design, 0));
-        let template = first.and_then(|r| plan::Template::new(scenario, fmus, &r.values, probes).ok());
+        let template =
+            first.and_then(|r| plan::Template::new(scenario, fmus, &r.values, probes).ok());
         Plans {
             scenario,
             fmus,

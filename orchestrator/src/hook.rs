@@ -120,10 +120,7 @@ impl<'a> Probes<'a> {
     /// [`Probes::of`] without copies.
     pub fn views_of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Series<'a>)> + '_ {
         let plan = self.plan;
-        let skip = plan
-            .instances
-            .get(instance)
-            .map_or(0, |i| i.name.len() + 1);
+        let skip = plan.instances.get(instance).map_or(0, |i| i.name.len() + 1);
         plan.probes
             .iter()
             .enumerate()
@@ -187,7 +184,10 @@ impl<'a> Series<'a> {
     /// The values in row order.
     pub fn iter(&self) -> impl Iterator<Item = f64> + 'a {
         let data = self.data.get(self.k..).unwrap_or_default();
-        data.iter().step_by(self.width.max(1)).take(self.rows).copied()
+        data.iter()
+            .step_by(self.width.max(1))
+            .take(self.rows)
+            .copied()
     }
 
     pub fn to_vec(&self) -> Vec<f64> {
@@ -199,11 +199,7 @@ impl std::ops::Index<usize> for Series<'_> {
     type Output = f64;
     /// Row `j`'s value; panics when `j >= len()`, like a slice.
     fn index(&self, j: usize) -> &f64 {
-        assert!(
-            j < self.rows,
-            "row {j} of a series of {} rows",
-            self.rows
-        );
+        assert!(j < self.rows, "row {j} of a series of {} rows", self.rows);
         &self.data[j * self.width + self.k]
     }
 }

@@ -559,3 +559,60 @@ fn an_fmu_instantiable_once_per_process_cannot_have_two_instances() {
         "{e}"
     );
 }
+
+/// A sweep's plans from a template ([`plan::Template`]) against [`plan::build`] of each run,
+/// the independent reference: the same plan (its Debug form, every field) for valid values
+/// of the template's keys and for other keys; the same error for a value of the wrong type
+/// and for an unknown variable.
+#[test]
+fn template_plans_are_the_plans_build_gives() {
+    let dir = tempdir();
+    let text = LAG
+        .replace("{EXTRA}", "")
+        .replace("{FMU}", &example_fmu().display().to_string());
+    let path = write_scenario(dir.path(), "s.toml", &text);
+    let s = Scenario::load(&path).unwrap();
+    let fmus = plan::load_fmus(&s).unwrap();
+    let probes = [(0, "y".to_string())];
+    let run =
+        |k: toml::Value, t: toml::Value| vec![("lag.k".to_string(), k), ("lag.T".to_string(), t)];
+    let template = plan::Template::new(&s, &fmus, &run(3.0.into(), 0.25.into()), &probes).unwrap();
+    let both = |values: &[(String, toml::Value)]| {
+        let direct = plan::build(&s, &fmus, values, &probes).map(|p| format!("{p:?}"));
+        let templated = template
+            .build(&s, &fmus, values, &probes)
+            .map(|p| format!("{p:?}"));
+        (
+            direct.map_err(|e| format!("{e:#}")),
+            templated.map_err(|e| format!("{e:#}")),
+        )
+    };
+    for values in [
+        run(5.0.into(), 0.75.into()),
+        run(3.0.into(), 0.25.into()),
+        run(7.into(), 1.5.into()),
+        vec![("lag.k".to_string(), 4.0.into())],
+    ] {
+        let (direct, templated) = both(&values);
+        assert_eq!(templated.unwrap(), direct.unwrap(), "{values:?}");
+    }
+    // The template's plan is not the one of other values: the comparison can fail.
+    assert_ne!(
+        both(&run(5.0.into(), 0.75.into())).0.unwrap(),
+        format!(
+            "{:?}",
+            plan::build(&s, &fmus, &run(3.0.into(), 0.25.into()), &probes).unwrap()
+        )
+    );
+    for values in [
+        run("fast".into(), 0.75.into()),
+        vec![
+            ("lag.nope".to_string(), 4.0.into()),
+            ("lag.T".to_string(), 0.5.into()),
+        ],
+    ] {
+        let (direct, templated) = both(&values);
+        let e = direct.expect_err("a refused run");
+        assert_eq!(templated.expect_err("refused too"), e, "{values:?}");
+    }
+}

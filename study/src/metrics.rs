@@ -268,8 +268,7 @@ impl Hook for SwitchMetrics {
             s.rate_max = rate_max(plan, c);
         }
         if let Some(p) = ids().position(|id| id == PLANT) {
-            s.plant_f_ext =
-                std::array::from_fn(|i| probes.find(p, &format!("F_ext[{}]", i + 1)));
+            s.plant_f_ext = std::array::from_fn(|i| probes.find(p, &format!("F_ext[{}]", i + 1)));
         }
         evaluate(&s)
     }
@@ -349,10 +348,7 @@ pub fn evaluate(sig: &Signals) -> Metrics {
             let mut model = None;
             worst(
                 &mut model,
-                switch_rows
-                    .iter()
-                    .filter_map(|&k| df.get(k))
-                    .map(f64::abs),
+                switch_rows.iter().filter_map(|&k| df.get(k)).map(f64::abs),
             );
             m.model_rate_mismatch[i] = finite(model);
         }
@@ -434,7 +430,10 @@ mod tests {
     fn signals<'a>(pairs: &'a [(&'a str, Vec<f64>)]) -> Signals<'a> {
         Signals {
             step: 0.5,
-            controller: pairs.iter().map(|(k, v)| (*k, v.as_slice().into())).collect(),
+            controller: pairs
+                .iter()
+                .map(|(k, v)| (*k, v.as_slice().into()))
+                .collect(),
             ..Signals::default()
         }
     }
@@ -497,7 +496,8 @@ mod tests {
         assert_eq!(row[9], "7.0");
         // The controller's own counter wins when it exists.
         let counter = [0.0, 0.0, 4.0, 7.0];
-        s.controller.insert("tau.rate_limited", counter.as_slice().into());
+        s.controller
+            .insert("tau.rate_limited", counter.as_slice().into());
         assert_eq!(evaluate(&s).torque_rate_saturations, Some(7));
     }
 
