@@ -128,7 +128,7 @@ pub(super) fn plans(costs: &Costs, g: &Grids) -> Vec<Plan> {
             let candidates = finite
                 .iter()
                 .copied()
-                .filter(|&i| i + 1 < lo || i > hi)
+                .filter(|&i| i < lo || i > hi)
                 .filter(|&i| {
                     let higher = |j: Option<usize>| {
                         j.and_then(|j| sum.get(j))
@@ -385,6 +385,33 @@ mod tests {
         assert!(
             (r.shift_phases - expected).abs() < 1e-6 && r.shift_phases > 10.0,
             "{r:?}"
+        );
+    }
+
+    /// The coarse sum's other local minima are the candidates wherever they lie outside the
+    /// window (coarse points best - 1 ..= best + 1): a sum, one group and one phase, with its
+    /// smallest value at index 5 and two more local minima two points below and two above
+    /// it (indices 3 and 7, each next to the window), and one at the grid's end (index 11,
+    /// its one neighbour higher): all three are candidates, on both sides alike.
+    #[test]
+    fn candidates_are_the_local_minima_on_both_sides_of_the_window() {
+        let coarse: Vec<f64> = (0..12).map(|k| 0.005 * 1.25f64.powi(k)).collect();
+        let g = grids(&coarse, &[0.0], 4);
+        let sum = [5.0, 4.0, 3.0, 1.5, 2.0, 1.0, 2.0, 1.5, 3.0, 4.0, 3.0, 2.5];
+        let mut costs = Costs::new();
+        for (&d, &j) in coarse.iter().zip(&sum) {
+            put(&mut costs, 1.0, (300.0, 0.5), d, 0.0, j);
+        }
+        let plan = plans(&costs, &g).pop().unwrap();
+        assert_eq!(
+            (plan.window.first(), plan.window.last()),
+            (Some(&key(coarse[4])), Some(&key(coarse[6]))),
+            "{plan:?}"
+        );
+        assert_eq!(
+            plan.candidates,
+            [key(coarse[3]), key(coarse[7]), key(coarse[11])],
+            "{plan:?}"
         );
     }
 
