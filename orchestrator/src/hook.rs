@@ -93,28 +93,43 @@ impl<'a> Probes<'a> {
     /// Every probed variable of instance `instance` (an index into `plan.instances`): its
     /// name and series, in probe order.
     pub fn of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Vec<f64>)> + '_ {
-        let skip = self
-            .plan
-            .instances
-            .get(instance)
-            .map_or(0, |i| i.name.len() + 1);
-        self.plan
-            .probes
-            .iter()
-            .enumerate()
-            .filter(move |(_, (_, slot))| slot.instance == instance)
-            .map(move |(k, (full, _))| (&full[skip..], self.column(k)))
+        self.views_of(instance).map(|(name, v)| (name, v.to_vec()))
     }
 
     /// The series of probe `k` (an index into [`Plan::probes`]).
     pub fn column(&self, k: usize) -> Vec<f64> {
-        let width = self.plan.probes.len();
-        self.data.chunks_exact(width).map(|row| row[k]).collect()
+        self.view(k).to_vec()
     }
 
     /// The series of variable `name` of instance `instance` (an index into
     /// `plan.instances`), when it was probed.
     pub fn series(&self, instance: usize, name: &str) -> Option<Vec<f64>> {
+        self.find(instance, name).map(|v| v.to_vec())
+    }
+
+    /// [`Probes::column`] without a copy: a view of probe `k`'s values in the rows.
+    pub fn view(&self, k: usize) -> Series<'a> {
+        Series {
+            data: self.data,
+            width: self.plan.probes.len(),
+            k,
+            rows: self.rows(),
+        }
+    }
+
+    /// [`Probes::of`] without copies.
+    pub fn views_of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Series<'a>)> + '_ {
+        let plan = self.plan;
+        let skip = plan.instances.get(instance).map_or(0, |i| i.name.len() + 1);
+        plan.probes
+            .iter()
+            .enumerate()
+            .filter(move |(_, (_, slot))| slot.instance == instance)
+            .map(move |(k, (full, _))| (&full[skip..], self.view(k)))
+    }
+
+    /// [`Probes::series`] without a copy.
+    pub fn find(&self, instance: usize, name: &str) -> Option<Series<'a>> {
         let inst = self.plan.instances.get(instance)?;
         let full = format!("{}.{name}", inst.name);
         let k = self
@@ -122,7 +137,70 @@ impl<'a> Probes<'a> {
             .probes
             .iter()
             .position(|(n, slot)| slot.instance == instance && *n == full)?;
-        Some(self.column(k))
+        Some(self.view(k))
+    }
+}
+
+/// One probe's series as a view into a run's row-major probe values (every `width`-th value
+/// from `k`, `rows` of them), or into a plain slice ([`Series::from`]): the values of
+/// [`Probes::column`] without copying them.
+#[derive(Clone, Copy, Debug)]
+pub struct Series<'a> {
+    data: &'a [f64],
+    width: usize,
+    k: usize,
+    rows: usize,
+}
+
+impl<'a> From<&'a [f64]> for Series<'a> {
+    fn from(values: &'a [f64]) -> Series<'a> {
+        Series {
+            data: values,
+            width: 1,
+            k: 0,
+            rows: values.len(),
+        }
+    }
+}
+
+impl<'a> Series<'a> {
+    pub fn len(&self) -> usize {
+        self.rows
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.rows == 0
+    }
+
+    /// The value of row `j`, if there is one.
+    pub fn get(&self, j: usize) -> Option<f64> {
+        (j < self.rows).then(|| self.data[j * self.width + self.k])
+    }
+
+    pub fn last(&self) -> Option<f64> {
+        self.rows.checked_sub(1).and_then(|j| self.get(j))
+    }
+
+    /// The values in row order.
+    pub fn iter(&self) -> impl Iterator<Item = f64> + 'a {
+        let data = self.data.get(self.k..).unwrap_or_default();
+        data.iter()
+            .step_by(self.width.max(1))
+            .take(self.rows)
+            .copied()
+    }
+
+    pub fn to_vec(&self) -> Vec<f64> {
+        self.iter().collect()
+    }
+}
+
+impl std::ops::Index<usize> for Series<'_> {
+    type Output = f64;
+    /// Row `j`'s value; panics when `j >= len()`, like a slice.
+    fn index(&self, j: usize) -> &f64 {
+        assert!(j < self.rows, "row {j} of a series of {} rows", self.rows);
+        &self.data[j * self.width + self.k]
     }
 }
 
