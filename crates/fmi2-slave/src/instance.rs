@@ -68,7 +68,6 @@ use crate::computed::Computed;
 use crate::ffi::Status;
 use crate::logging::{Logger, Num};
 use crate::model::{Experiment, Model, StepError};
-use crate::resolved::{Resolved, Run, Seen};
 use crate::state::{Function, State};
 use crate::twins::NameSets;
 use crate::variables::{Causality, Table, Type, Value, Variable};
@@ -175,9 +174,6 @@ pub struct Instance<M: Model> {
     strings: Vec<CString>,
     /// The enumeration/`_code` twin contradiction rule ([`crate::twins`]).
     twin_sets: NameSets,
-    /// The value references of the last fmi2GetReal and fmi2SetReal, resolved.
-    real_gets: Resolved,
-    real_sets: Resolved,
     /// The C name of the function being called when it is not the FMI 2.0 one: set by the
     /// FMI 3.0 front ([`crate::fmi3`]) for the duration of each call, so that messages name
     /// the function the environment called (`fmi3SetFloat64`, not `fmi2SetReal`).
@@ -293,8 +289,6 @@ impl<M: Model> Instance<M> {
             feedthrough_dirty: false,
             strings: Vec::new(),
             twin_sets,
-            real_gets: Resolved::default(),
-            real_sets: Resolved::default(),
             alias: None,
         })
     }
@@ -713,80 +707,31 @@ impl<M: Model> Instance<M> {
         let fname = self.fname(Function::GetReal);
         Self::same_length(fname, vrs.len(), out.len())?;
         self.refresh_outputs(fname)?;
-        let mut gets = std::mem::take(&mut self.real_gets);
-        let read = self.get_reals(fname, &mut gets, vrs, out);
-        self.real_gets = gets;
-        read?;
+        let mut k = 0;
+        while k < vrs.len() {
+            let i = self.var(fname, vrs[k], &[Type::Real])?;
+            let n = self.run(vrs, k);
+            let v = &self.table.vars[i];
+            if let Value::Real { lens, slice, .. } = &v.value {
+                // The next n - 1 value references are the vector's next elements.
+                let read = slice.as_ref().is_some_and(|slice| {
+                    let from = slice(&mut self.model).get(v.index..v.index + n);
+                    from.map(|from| out[k..k + n].copy_from_slice(from))
+                        .is_some()
+                });
+                if !read {
+                    for (d, o) in out[k..k + n].iter_mut().enumerate() {
+                        *o = *lens(&mut self.model, v.index + d);
+                    }
+                }
+            }
+            k += n;
+        }
         // Branch-free; one test after the loop.
         if !out.iter().fold(true, |ok, x| ok & x.is_finite()) {
             return Err(self.non_finite_read(vrs, out));
         }
         Ok(Status::Ok)
-    }
-
-    /// The values of `vrs` into `out`: run by run as resolved in `gets` when the array
-    /// repeats ([`Resolved`]), else looking each run up.
-    #[inline]
-    fn get_reals(
-        &mut self,
-        fname: &str,
-        gets: &mut Resolved,
-        vrs: &[u32],
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        match gets.seen(vrs) {
-            Seen::New => {
-                let mut k = 0;
-                while k < vrs.len() {
-                    let r = self.real_run(fname, vrs, k)?;
-                    self.read_run(r, out);
-                    k += r.n;
-                }
-            }
-            seen => {
-                if seen == Seen::Again {
-                    gets.resolve(|k| self.real_run(fname, vrs, k))?;
-                }
-                for &r in gets.runs() {
-                    self.read_run(r, out);
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// The run `r` of a get into `out[r.k..r.k + r.n]`: one slice lens call for a
-    /// [`Table::reals_slice`] vector, else one lens call per element.
-    #[inline]
-    fn read_run(&mut self, r: Run, out: &mut [f64]) {
-        let v = &self.table.vars[r.var];
-        if let Value::Real { lens, slice, .. } = &v.value {
-            let out = &mut out[r.k..r.k + r.n];
-            let model = &mut self.model;
-            match slice
-                .as_ref()
-                .and_then(|s| s(model).get(v.index..v.index + r.n))
-            {
-                Some(from) => out.copy_from_slice(from),
-                None => {
-                    for (d, o) in out.iter_mut().enumerate() {
-                        *o = *lens(model, v.index + d);
-                    }
-                }
-            }
-        }
-    }
-
-    /// The run of Real value references starting at position `k` of `vrs`, or why its value
-    /// reference is refused.
-    #[inline]
-    fn real_run(&self, fname: &str, vrs: &[u32], k: usize) -> Result<Run, String> {
-        let var = self.var(fname, vrs[k], &[Type::Real])?;
-        Ok(Run {
-            var,
-            k,
-            n: self.run(vrs, k),
-        })
     }
 
     /// How many of `vrs[k..]` (at least 1) are consecutive elements of the vector of
@@ -795,20 +740,11 @@ impl<M: Model> Instance<M> {
     #[inline]
     fn run(&self, vrs: &[u32], k: usize) -> usize {
         let rest = self.by_vr.get(vrs[k] as usize).map_or(0, |e| e.2) as usize;
-        let first = vrs[k];
-        let most = &vrs[k..vrs.len().min(k.saturating_add(rest).saturating_add(1))];
-        // The common case, the whole rest of the vector asked for, in one branch-free pass;
-        // otherwise up to the first value reference that does not follow.
-        let follows = |(d, vr): (usize, &u32)| u64::from(*vr) == u64::from(first) + d as u64;
-        if most
-            .iter()
-            .enumerate()
-            .fold(true, |all, e| all & follows(e))
-        {
-            most.len()
-        } else {
-            most.iter().enumerate().take_while(|&e| follows(e)).count()
+        let mut n = 1;
+        while n <= rest && k + n < vrs.len() && vrs[k + n] == vrs[k] + n as u32 {
+            n += 1;
         }
+        n
     }
 
     #[inline]
@@ -865,90 +801,43 @@ impl<M: Model> Instance<M> {
     fn set_real_body(&mut self, vrs: &[u32], values: &[f64]) -> Result<Status, String> {
         let fname = self.fname(Function::SetReal);
         Self::same_length(fname, vrs.len(), values.len())?;
-        let mut sets = std::mem::take(&mut self.real_sets);
-        let written = self.set_reals(fname, &mut sets, vrs, values);
-        self.real_sets = sets;
-        written.map(|()| Status::Ok)
-    }
-
-    /// The values of `vrs` set: run by run as resolved in `sets` when the array repeats
-    /// ([`Resolved`]; their settability checked again when the state changed), else looking
-    /// each run up and checking it.
-    #[inline]
-    fn set_reals(
-        &mut self,
-        fname: &str,
-        sets: &mut Resolved,
-        vrs: &[u32],
-        values: &[f64],
-    ) -> Result<(), String> {
-        match sets.seen(vrs) {
-            Seen::New => {
-                let mut k = 0;
-                while k < vrs.len() {
-                    let r = self.real_run(fname, vrs, k)?;
-                    // The elements of one vector share causality, variability and bounds.
-                    self.check_settable(fname, &self.table.vars[r.var])?;
-                    self.write_run(fname, r, values)?;
-                    k += r.n;
-                }
-            }
-            seen => {
-                if seen == Seen::Again {
-                    sets.resolve(|k| self.real_run(fname, vrs, k))?;
-                }
-                if sets.settable_in != Some(self.state) {
-                    for r in sets.runs() {
-                        self.check_settable(fname, &self.table.vars[r.var])?;
-                    }
-                    sets.settable_in = Some(self.state);
-                }
-                for &r in sets.runs() {
-                    self.write_run(fname, r, values)?;
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// The run `r` of a set from `values[r.k..r.k + r.n]`, all finite and within the
-    /// variable's bounds (else refused, naming the first bad element, before anything of
-    /// the run is written).
-    #[inline]
-    fn write_run(&mut self, fname: &str, r: Run, values: &[f64]) -> Result<(), String> {
-        let v = &self.table.vars[r.var];
-        let xs = &values[r.k..r.k + r.n];
-        if let Value::Real {
-            lens,
-            slice,
-            min,
-            max,
-            ..
-        } = &v.value
-        {
-            // Finite and within the bounds in one comparison pair (NaN fails both).
-            let (lo, hi) = (min.unwrap_or(f64::MIN), max.unwrap_or(f64::MAX));
-            let (lo, hi) = (lo.max(f64::MIN), hi.min(f64::MAX));
-            let ok = |x: &f64| (*x >= lo) & (*x <= hi);
-            if !xs.iter().fold(true, |all, x| all & ok(x)) {
-                let d = xs.iter().position(|x| !ok(x)).unwrap_or(0);
-                return Err(self.rejected_real(fname, r.var + d, xs[d]));
-            }
-            let model = &mut self.model;
-            match slice
-                .as_ref()
-                .and_then(|s| s(model).get_mut(v.index..v.index + r.n))
+        let mut k = 0;
+        while k < vrs.len() {
+            let i = self.var(fname, vrs[k], &[Type::Real])?;
+            // The elements of one vector share causality, variability and bounds.
+            let n = self.run(vrs, k);
+            let v = &self.table.vars[i];
+            self.check_settable(fname, v)?;
+            let xs = &values[k..k + n];
+            if let Value::Real {
+                lens,
+                slice,
+                min,
+                max,
+                ..
+            } = &v.value
             {
-                Some(to) => to.copy_from_slice(xs),
-                None => {
+                let ok = |x: &f64| {
+                    x.is_finite() && min.is_none_or(|m| *x >= m) && max.is_none_or(|m| *x <= m)
+                };
+                if !xs.iter().fold(true, |all, x| all & ok(x)) {
+                    let d = xs.iter().position(|x| !ok(x)).unwrap_or(0);
+                    return Err(self.rejected_real(fname, i + d, xs[d]));
+                }
+                let written = slice.as_ref().is_some_and(|slice| {
+                    let to = slice(&mut self.model).get_mut(v.index..v.index + n);
+                    to.map(|to| to.copy_from_slice(xs)).is_some()
+                });
+                if !written {
                     for (d, &x) in xs.iter().enumerate() {
-                        *lens(model, v.index + d) = x;
+                        *lens(&mut self.model, v.index + d) = x;
                     }
                 }
             }
+            self.after_set(i);
+            k += n;
         }
-        self.after_set(r.var);
-        Ok(())
+        Ok(Status::Ok)
     }
 
     /// Why `fmi2SetReal` refused `x` for the Real variable `i`: not finite, or out of its

@@ -85,7 +85,6 @@ pub mod logging;
 mod model;
 #[cfg(feature = "pack")]
 pub mod pack;
-mod resolved;
 mod scalar;
 pub mod state;
 mod twins;

@@ -18,8 +18,6 @@ struct Vectors {
     b: [f64; 4],
     y: [f64; 4],
     z: [f64; 4],
-    /// A fixed parameter: settable before initialization ends, not after.
-    c: [f64; 2],
 }
 
 impl Model for Vectors {
@@ -38,8 +36,6 @@ impl Model for Vectors {
         t.reals_slice(21, "y", 4, |m: &mut Self| m.y.as_mut_slice())
             .output();
         t.reals(31, "z", 4, |m: &mut Self, i| &mut m.z[i]).output();
-        t.reals_slice(41, "c", 2, |m: &mut Self| m.c.as_mut_slice())
-            .parameter();
         t
     }
 
@@ -49,7 +45,6 @@ impl Model for Vectors {
             b: [0.0; 4],
             y: [0.0; 4],
             z: [0.0; 4],
-            c: [0.0; 2],
         }
     }
 
@@ -161,62 +156,4 @@ fn a_non_finite_slice_output_fails_the_step() {
         "{}",
         err.message
     );
-}
-
-/// The instance keeps the last fmi2GetReal and fmi2SetReal arrays resolved; the reference is
-/// the layer's contract without that: the same array again, after another one, after a
-/// refused one, and in another state gives what a fresh call gives. A fixed parameter
-/// accepted in initialization mode through one array is refused through the same array
-/// after it (the settability is checked again when the state changes), and a refused
-/// array is not kept.
-#[test]
-fn repeated_arrays_equal_fresh_calls() {
-    let guid = guid_or_error::<Vectors>().unwrap();
-    let mut i = Instance::<Vectors>::instantiate("v", &guid, None, Logger::silent("v")).unwrap();
-    i.setup_experiment(None, 0.0, None).unwrap();
-    i.enter_initialization_mode().unwrap();
-    let params = [41, 42, 1];
-    i.set_real(&params, &[3.0, 4.0, 0.5]).unwrap();
-    i.set_real(&params, &[5.0, 6.0, 0.25]).unwrap();
-    i.exit_initialization_mode().unwrap();
-    assert_eq!(get(&mut i, &[41, 42, 1]), [5.0, 6.0, 0.25]);
-    let err = i.set_real(&params, &[7.0, 8.0, 1.0]).unwrap_err();
-    assert!(
-        err.message.contains("`c[1]`") && err.message.contains("cannot be set in state"),
-        "{}",
-        err.message
-    );
-    assert_eq!(
-        get(&mut i, &[41, 42, 1]),
-        [5.0, 6.0, 0.25],
-        "nothing written"
-    );
-    // fmi2Error ends the instance: a fresh one for the rest. Its arrays are new in the first
-    // round, resolved in the second and served from their runs from the third on.
-    let mut i = stepping();
-    let inputs = [1, 2, 3, 4, 11, 12, 13, 14];
-    for round in 0..4 {
-        let x = f64::from(round);
-        let u: Vec<f64> = (0..8).map(|j| x + f64::from(j)).collect();
-        i.set_real(&inputs, &u).unwrap();
-        i.do_step(x * 0.1, 0.1).unwrap();
-        let y: Vec<f64> = (0..4).map(|j| u[j] * u[j + 4]).collect();
-        let z = [u[3] + u[7], u[0] + u[4]];
-        for _ in 0..3 {
-            assert_eq!(get(&mut i, &[21, 22, 23, 24]), y, "round {round}");
-        }
-        for _ in 0..3 {
-            assert_eq!(get(&mut i, &[34, 31]), z, "round {round}");
-        }
-    }
-    // A refused array (vr 5 is no variable) is not kept: after fmi2Reset the instance
-    // resolves the parameters' array afresh, and checks it again in each state.
-    assert!(i.set_real(&[4, 5], &[1.0, 1.0]).is_err());
-    i.reset().unwrap();
-    i.setup_experiment(None, 0.0, None).unwrap();
-    i.enter_initialization_mode().unwrap();
-    i.set_real(&params, &[9.0, 10.0, 0.75]).unwrap();
-    i.exit_initialization_mode().unwrap();
-    assert_eq!(get(&mut i, &[41, 42, 1]), [9.0, 10.0, 0.75]);
-    assert!(i.set_real(&params, &[9.0, 10.0, 0.75]).is_err());
 }
