@@ -264,40 +264,18 @@ pub fn runs(design: &Design) -> Vec<RunSpec> {
     (0..total).map(|index| spec(design, index)).collect()
 }
 
-/// The plans of a sweep's runs: [`plan::Template::build`] from run 0's plan, or
-/// [`plan::build`] when run 0 has none (its error is then [`validate_for`]'s).
-struct Plans<'a> {
+/// The plans of a sweep's runs, from run 0's ([`plan::Template`]).
+fn plan_template<'a>(
     scenario: &'a Scenario,
     fmus: &'a [Arc<Fmu>],
+    design: &Design,
     probes: &'a [(usize, String)],
-    template: Option<plan::Template>,
-}
-
-impl<'a> Plans<'a> {
-    fn new(
-        scenario: &'a Scenario,
-        fmus: &'a [Arc<Fmu>],
-        design: &Design,
-        probes: &'a [(usize, String)],
-    ) -> Plans<'a> {
-        let first = count(design).is_ok_and(|n| n > 0).then(|| spec(design, 0));
-        let template =
-            first.and_then(|r| plan::Template::new(scenario, fmus, &r.values, probes).ok());
-        Plans {
-            scenario,
-            fmus,
-            probes,
-            template,
-        }
-    }
-
-    /// The plan of the run with the swept values `values`.
-    fn build(&self, values: &[(String, Toml)]) -> Result<plan::Plan> {
-        match &self.template {
-            Some(t) => t.build(self.scenario, self.fmus, values, self.probes),
-            None => plan::build(self.scenario, self.fmus, values, self.probes),
-        }
-    }
+) -> plan::Template<'a> {
+    let first = match count(design) {
+        Ok(n) if n > 0 => spec(design, 0).values,
+        _ => Vec::new(),
+    };
+    plan::Template::new(scenario, fmus, &first, probes)
 }
 
 /// A sweep checked before it starts ([`validate`]).
@@ -392,7 +370,7 @@ pub fn validate_for<H: Hook>(
     let mut run_memory_bytes = 0;
     let mut selected = 0;
     let mut warnings = Vec::new();
-    let plans = Plans::new(scenario, fmus, &design, probes);
+    let plans = plan_template(scenario, fmus, &design, probes);
     // One run's plan and, for a run of the subset, its estimate checked against one run's
     // limits; run 0 also gives the warnings and checks the metric keys.
     let check = |index: usize| -> Result<(Option<run::Estimate>, Vec<String>)> {
@@ -619,7 +597,7 @@ pub fn sweep_limited<H: Hook>(
         pool = build_pool(jobs)?;
     }
     type Row<M> = (usize, String, Option<String>, Option<RunMetrics<M>>);
-    let plans = Plans::new(scenario, fmus, &design, &probes);
+    let plans = plan_template(scenario, fmus, &design, &probes);
     let rows: Vec<Row<H::Metrics>> = pool.install(|| {
         selected
             .par_iter()

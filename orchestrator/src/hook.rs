@@ -90,12 +90,6 @@ impl<'a> Probes<'a> {
             .unwrap_or(0)
     }
 
-    /// Every probed variable of instance `instance` (an index into `plan.instances`): its
-    /// name and series, in probe order.
-    pub fn of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Vec<f64>)> + '_ {
-        self.views_of(instance).map(|(name, v)| (name, v.to_vec()))
-    }
-
     /// The series of probe `k` (an index into [`Plan::probes`]).
     pub fn column(&self, k: usize) -> Vec<f64> {
         self.view(k).to_vec()
@@ -117,7 +111,8 @@ impl<'a> Probes<'a> {
         }
     }
 
-    /// [`Probes::of`] without copies.
+    /// Every probed variable of instance `instance` (an index into `plan.instances`): its
+    /// name and series (a view, no copy), in probe order.
     pub fn views_of(&self, instance: usize) -> impl Iterator<Item = (&'a str, Series<'a>)> + '_ {
         let plan = self.plan;
         let skip = plan.instances.get(instance).map_or(0, |i| i.name.len() + 1);

@@ -523,7 +523,6 @@ pub fn simulate(
     // in the stepping loop.
     let rows = usize::try_from(plan.steps).map_or(usize::MAX, |s| s.saturating_add(1));
     let capacity = plan.probes.len().saturating_mul(rows);
-    outcome.probes.reserve(capacity);
     outcome.probes.resize(capacity, 0.0);
     outcome.probes.clear();
 

@@ -714,48 +714,58 @@ fn swept_start_values(
 /// run with the template's keys, in the same order, is the template's with those start
 /// values replaced, the same element of `starts` each, when its values are valid start
 /// values. A run with other keys, or with a value [`swept_start_values`] refuses, is built
-/// anew (so its error is [`build`]'s, every problem that value causes downstream included).
+/// anew, and so is every run when the template's own run has no plan (so an error is always
+/// [`build`]'s, every problem that value causes downstream included).
 #[derive(Clone, Debug)]
-pub struct Template {
-    plan: Plan,
-    keys: Vec<String>,
+pub struct Template<'a> {
+    scenario: &'a Scenario,
+    fmus: &'a [Arc<Fmu>],
+    probes: &'a [(usize, String)],
+    /// The template run's plan and its swept keys, when it has a plan.
+    first: Option<(Plan, Vec<String>)>,
 }
 
-impl Template {
+impl<'a> Template<'a> {
     /// The template of the run with `overrides` ([`build`]'s arguments).
     pub fn new(
-        scenario: &Scenario,
-        fmus: &[Arc<Fmu>],
+        scenario: &'a Scenario,
+        fmus: &'a [Arc<Fmu>],
         overrides: &[(String, Toml)],
-        probes: &[(usize, String)],
-    ) -> Result<Template> {
-        Ok(Template {
-            plan: build(scenario, fmus, overrides, probes)?,
-            keys: overrides.iter().map(|(k, _)| k.clone()).collect(),
-        })
+        probes: &'a [(usize, String)],
+    ) -> Template<'a> {
+        let first = build(scenario, fmus, overrides, probes).ok().map(|plan| {
+            let keys = overrides.iter().map(|(k, _)| k.clone()).collect();
+            (plan, keys)
+        });
+        Template {
+            scenario,
+            fmus,
+            probes,
+            first,
+        }
     }
 
-    /// [`build`] of the run with `overrides` (of the scenario, FMUs and probes the template
-    /// was built with).
-    pub fn build(
-        &self,
-        scenario: &Scenario,
-        fmus: &[Arc<Fmu>],
-        overrides: &[(String, Toml)],
-        probes: &[(usize, String)],
-    ) -> Result<Plan> {
-        let same_keys = overrides.len() == self.keys.len()
-            && overrides.iter().zip(&self.keys).all(|((k, _), t)| k == t);
+    /// [`build`] of the run with `overrides`.
+    pub fn build(&self, overrides: &[(String, Toml)]) -> Result<Plan> {
+        self.replaced(overrides).map_or_else(
+            || build(self.scenario, self.fmus, overrides, self.probes),
+            Ok,
+        )
+    }
+
+    /// The template's plan with the start values of `overrides`, when it has the template's
+    /// keys and valid values.
+    fn replaced(&self, overrides: &[(String, Toml)]) -> Option<Plan> {
+        let (plan, keys) = self.first.as_ref()?;
+        let same_keys =
+            overrides.len() == keys.len() && overrides.iter().zip(keys).all(|((k, _), t)| k == t);
         if !same_keys {
-            return build(scenario, fmus, overrides, probes);
+            return None;
         }
-        let mut plan = self.plan.clone();
+        let mut plan = plan.clone();
         let mut p = Problems::default();
         swept_start_values(overrides, &mut plan.instances, &mut Given::new(), &mut p);
-        if !p.0.is_empty() {
-            return build(scenario, fmus, overrides, probes);
-        }
-        Ok(plan)
+        p.0.is_empty().then_some(plan)
     }
 }
 

@@ -576,12 +576,10 @@ fn template_plans_are_the_plans_build_gives() {
     let probes = [(0, "y".to_string())];
     let run =
         |k: toml::Value, t: toml::Value| vec![("lag.k".to_string(), k), ("lag.T".to_string(), t)];
-    let template = plan::Template::new(&s, &fmus, &run(3.0.into(), 0.25.into()), &probes).unwrap();
+    let template = plan::Template::new(&s, &fmus, &run(3.0.into(), 0.25.into()), &probes);
     let both = |values: &[(String, toml::Value)]| {
         let direct = plan::build(&s, &fmus, values, &probes).map(|p| format!("{p:?}"));
-        let templated = template
-            .build(&s, &fmus, values, &probes)
-            .map(|p| format!("{p:?}"));
+        let templated = template.build(values).map(|p| format!("{p:?}"));
         (
             direct.map_err(|e| format!("{e:#}")),
             templated.map_err(|e| format!("{e:#}")),
