@@ -439,7 +439,7 @@ pub fn evaluate(
                 let s = series(*p);
                 let samples: Box<dyn Iterator<Item = (usize, f64)>> = match c {
                     Condition::Final { .. } => {
-                        Box::new(s.iter().copied().enumerate().last().into_iter())
+                        Box::new(s.iter().copied().enumerate().next_back().into_iter())
                     }
                     Condition::Bounds { .. } | Condition::Band { .. } => Box::new(
                         s.iter()

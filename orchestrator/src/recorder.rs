@@ -45,7 +45,7 @@ enum Sink {
     /// [`Recorder::discard`]: rows are dropped.
     Discard,
     Csv(BufWriter<std::fs::File>),
-    Arrow(ArrowWriter),
+    Arrow(Box<ArrowWriter>),
 }
 
 /// The file formats a [`Recorder`] writes.
@@ -122,7 +122,7 @@ impl Recorder {
                 out.write_all(header.as_bytes())?;
                 Sink::Csv(out)
             }
-            Format::Arrow => Sink::Arrow(ArrowWriter::create(path, columns)?),
+            Format::Arrow => Sink::Arrow(Box::new(ArrowWriter::create(path, columns)?)),
         };
         let width = columns.len() + 1;
         let capacity = rows.max(1).saturating_mul(width).min(limit.max(width));
