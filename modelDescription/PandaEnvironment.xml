@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PandaEnvironment"
-  guid="{826ccbe8-7e9c-84e5-971c-6ed7d2fdf680}"
+  guid="{0dd9ca77-7004-8f32-873b-9a105007f8d3}"
   description="Franka Emika Panda (Gaz et al. 2019 dynamics and friction, Franka Hand) or a point mass, against a variable-stiffness surface with a force sensor"
   author="hybrid-fmi contributors"
   version="0.1.0"
@@ -541,7 +541,7 @@
       <Real unit="Hz" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="solver.substeps" valueReference="291" description="integration sub-steps per communication step (semi-implicit Euler, implicit friction)" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.substeps" valueReference="291" description="integration sub-steps per communication step (explicit midpoint rule, two model evaluations each)" causality="parameter" variability="fixed">
       <Integer min="1" max="10000" start="1"/>
     </ScalarVariable>
     <!-- 114 -->

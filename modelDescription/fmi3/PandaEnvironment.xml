@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="PandaEnvironment"
-  instantiationToken="{826ccbe8-7e9c-84e5-971c-6ed7d2fdf680}"
+  instantiationToken="{0dd9ca77-7004-8f32-873b-9a105007f8d3}"
   description="Franka Emika Panda (Gaz et al. 2019 dynamics and friction, Franka Hand) or a point mass, against a variable-stiffness surface with a force sensor"
   author="hybrid-fmi contributors"
   version="0.1.0"
@@ -144,7 +144,7 @@
     <Float64 name="sensor.noise" valueReference="281" description="standard deviation of the sensor&apos;s white noise on each axis (0 = off)" causality="parameter" variability="fixed" unit="N" min="0.0" start="0.0"/>
     <Int32 name="sensor.seed" valueReference="282" description="seed of the sensor noise" causality="parameter" variability="fixed" start="0"/>
     <Float64 name="sensor.cutoff" valueReference="283" description="cut-off of the sensor&apos;s first-order low-pass (0 = off)" causality="parameter" variability="fixed" unit="Hz" min="0.0" start="0.0"/>
-    <Int32 name="solver.substeps" valueReference="291" description="integration sub-steps per communication step (semi-implicit Euler, implicit friction)" causality="parameter" variability="fixed" min="1" max="10000" start="1"/>
+    <Int32 name="solver.substeps" valueReference="291" description="integration sub-steps per communication step (explicit midpoint rule, two model evaluations each)" causality="parameter" variability="fixed" min="1" max="10000" start="1"/>
     <Int32 name="robot.mode_code" valueReference="10201" description="`robot.mode` as an Integer, for engines that ignore Enumerations: 1 = panda, 2 = point_mass" causality="parameter" variability="fixed" min="1" max="2" start="1"/>
     <Int32 name="env.axis_code" valueReference="10234" description="`env.axis` as an Integer, for engines that ignore Enumerations: 1 = time, 2 = x" causality="parameter" variability="fixed" min="1" max="2" start="1"/>
   </ModelVariables>

@@ -29,7 +29,8 @@ pub(crate) struct Computed<M> {
 }
 
 impl<M> Computed<M> {
-    /// The variables of `table` that are not inputs or parameters, with consecutive
+    /// The variables of `table` that are not inputs, parameters or computed on demand
+    /// ([`crate::Vars::on_demand`]: computed when read, and checked then), with consecutive
     /// elements of one [`Table::reals_slice`] vector merged into one read.
     pub(crate) fn of(table: &Table<M>) -> Self {
         let (mut reads, mut vars) = (Vec::new(), Vec::new());
@@ -37,7 +38,7 @@ impl<M> Computed<M> {
             let Value::Real { lens, slice, .. } = &v.value else {
                 continue;
             };
-            if matches!(v.causality, Causality::Input | Causality::Parameter) {
+            if matches!(v.causality, Causality::Input | Causality::Parameter) || v.on_demand {
                 continue;
             }
             vars.push(i as u32);

@@ -360,7 +360,8 @@ impl<M: Model> Snapshot<M> {
                 ));
             }
         }
-        for v in &table.vars {
+        // An output computed on demand is derived from the rest and checked when read.
+        for v in table.vars.iter().filter(|v| !v.on_demand) {
             if let Value::Real { lens, .. } = &v.value {
                 let x = *lens(&mut self.model, v.index);
                 if !x.is_finite() {

@@ -1131,8 +1131,13 @@ impl<M: Model> Instance<M> {
                 Some((i as usize, *x))
             })
             .collect();
+        let why = if bad.iter().all(|&(i, _)| self.table.vars[i].on_demand) {
+            "outputs computed when read, undefined at the current state"
+        } else {
+            "an earlier failure left them"
+        };
         format!(
-            "{}: not returning non-finite values: {} (an earlier failure left them)",
+            "{}: not returning non-finite values: {} ({why})",
             self.fname(Function::GetReal),
             self.name_values(&bad)
         )

@@ -100,6 +100,7 @@ fn add_codes<M>(table: &mut Table<M>) {
             index: e.index,
             value,
             twin: e.twin,
+            on_demand: e.on_demand,
         };
         table.vars.push(twin);
     }

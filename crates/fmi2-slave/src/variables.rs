@@ -427,6 +427,8 @@ pub struct Variable<M> {
     /// An Enumeration parameter or input and its Integer `_code` twin name one storage:
     /// `Some(pair)` on both, the index of the pair in [`crate::twins`]' list.
     pub twin: Option<u32>,
+    /// Computed when read ([`Vars::on_demand`]), not by the step.
+    pub on_demand: bool,
 }
 
 impl<M> Clone for Variable<M> {
@@ -441,6 +443,7 @@ impl<M> Clone for Variable<M> {
             index: self.index,
             value: self.value.clone(),
             twin: self.twin,
+            on_demand: self.on_demand,
         }
     }
 }
@@ -572,6 +575,7 @@ impl<M: 'static> Table<M> {
                 index: i,
                 value: value.clone(),
                 twin: None,
+                on_demand: false,
             });
         }
         let end = self.vars.len();
@@ -790,6 +794,13 @@ impl<M> Vars<'_, M> {
     /// `causality="output"` (continuous for Real, discrete otherwise).
     pub fn output(self) -> Self {
         self.causality(Causality::Output, None)
+    }
+    /// An output the model computes when it is read, not at every step (an expensive one
+    /// that masters often leave unread): its lens computes it from the model's state. The
+    /// layer's finiteness checks after a step, after initialization and of a restored FMU
+    /// state skip it; `fmi2GetReal` still returns no non-finite value of it.
+    pub fn on_demand(self) -> Self {
+        self.each(|v| v.on_demand = true)
     }
     /// `causality="local"`.
     pub fn local(self) -> Self {

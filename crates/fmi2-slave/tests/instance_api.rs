@@ -490,3 +490,100 @@ fn tunable_parameters_reach_the_model_before_the_next_step() {
     assert_eq!(i.state(), State::Error);
     assert_eq!(log.lock().unwrap().last().unwrap().2, e.message);
 }
+
+/// A model with an output computed on demand: `root` = sqrt(u), evaluated by its lens
+/// (which counts its evaluations), undefined (NaN) for u < 0.
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
+struct OnDemand {
+    u: f64,
+    y: f64,
+    root: f64,
+    evaluations: i32,
+}
+
+impl OnDemand {
+    fn root(&mut self) -> &mut f64 {
+        self.evaluations += 1;
+        self.root = self.u.sqrt();
+        &mut self.root
+    }
+}
+
+impl Model for OnDemand {
+    const MODEL_NAME: &'static str = "OnDemand";
+    const MODEL_IDENTIFIER: &'static str = "OnDemand";
+    const DESCRIPTION: &'static str = "y = u; root = sqrt(u) computed when read";
+    fn variables() -> Table<Self> {
+        let mut t = Table::new();
+        t.real(1, "u", |m: &mut Self, _| &mut m.u).input();
+        t.real(2, "y", |m: &mut Self, _| &mut m.y).output();
+        t.real(3, "root", |m: &mut Self, _| m.root())
+            .output()
+            .on_demand();
+        t.integer(4, "evaluations", |m: &mut Self, _| &mut m.evaluations)
+            .output();
+        t
+    }
+    fn new() -> Self {
+        OnDemand {
+            u: 0.0,
+            y: 0.0,
+            root: 0.0,
+            evaluations: 0,
+        }
+    }
+    fn exit_initialization(&mut self, _: &Experiment) -> Result<(), ModelError> {
+        Ok(())
+    }
+    fn do_step(&mut self, _: &fmi2_slave::Step) -> Result<(), StepError> {
+        self.y = self.u;
+        Ok(())
+    }
+}
+
+/// `Vars::on_demand`: the layer's check after initialization and after each step does not
+/// evaluate the output (its lens runs only when the output is read), so a step whose
+/// on-demand output is undefined succeeds; reading it then fails, naming the variable and
+/// why, and returns nothing non-finite.
+#[test]
+fn an_on_demand_output_is_computed_when_read_and_checked_then() {
+    let guid = guid_or_error::<OnDemand>().unwrap();
+    let (logger, _log) = recording_logger("d");
+    let mut i = Instance::<OnDemand>::instantiate("d", &guid, None, logger).unwrap();
+    i.setup_experiment(None, 0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    let evaluations = |i: &mut Instance<OnDemand>| {
+        let mut n = [0];
+        i.get_integer(&[4], &mut n).unwrap();
+        n[0]
+    };
+    i.set_real(&[1], &[4.0]).unwrap();
+    assert_eq!(i.do_step(0.0, 1.0), Ok(Status::Ok));
+    assert_eq!(
+        evaluations(&mut i),
+        0,
+        "neither initialization nor the step read it"
+    );
+    let mut out = [0.0; 2];
+    i.get_real(&[2, 3], &mut out).unwrap();
+    assert_eq!(out, [4.0, 2.0]);
+    assert_eq!(evaluations(&mut i), 1);
+    i.set_real(&[1], &[-1.0]).unwrap();
+    assert_eq!(
+        i.do_step(1.0, 1.0),
+        Ok(Status::Ok),
+        "an unread undefined output"
+    );
+    let mut y = [0.0];
+    i.get_real(&[2], &mut y).unwrap();
+    assert_eq!(y, [-1.0]);
+    let e = i.get_real(&[3], &mut y).unwrap_err();
+    assert!(
+        e.message.contains("`root` = NaN (value reference 3)")
+            && e.message
+                .contains("computed when read, undefined at the current state"),
+        "{}",
+        e.message
+    );
+}

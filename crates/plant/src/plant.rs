@@ -18,7 +18,8 @@ pub struct PlantInputs {
     pub f_ctrl: Vector6<f64>,
 }
 
-/// Outputs after a step (INTERFACE.md, PandaEnvironment).
+/// Outputs after a step (INTERFACE.md, PandaEnvironment), all but `Mx`, which
+/// [`Plant::cartesian_inertia_diagonal`] computes when asked.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct PlantOutputs {
     pub q: Vector7,
@@ -27,9 +28,6 @@ pub struct PlantOutputs {
     pub x: Vector6<f64>,
     /// TCP twist `[v; w]`.
     pub dx: Vector6<f64>,
-    /// Diagonal of the Cartesian inertia at the TCP: the dynamically consistent (J M^-1 J^T)^-1,
-    /// the inertia the surface really feels (the mass on every DoF in point_mass mode).
-    pub mx: Vector6<f64>,
     /// Contact wrench as the sensor measures it.
     pub f_ext: Vector6<f64>,
     /// True environment stiffness per DoF.
@@ -74,6 +72,8 @@ pub struct Plant {
     /// `data` and `mass_factor` hold the arm's terms at the current state (set by the output
     /// evaluation, reused by the next step's first stage).
     terms_current: bool,
+    /// [`Plant::cartesian_inertia_diagonal`] at the current state, once asked.
+    mx: Option<Vector6<f64>>,
 }
 
 /// What a [`Plant`] serializes to.
@@ -148,6 +148,7 @@ impl Plant {
         let mut plant = Plant {
             mass_factor: MassFactor::identity(),
             terms_current: false,
+            mx: None,
             params,
             model,
             data,
@@ -179,6 +180,46 @@ impl Plant {
     pub fn set_state(&mut self, state: PlantState) {
         self.state = state;
         self.terms_current = false;
+        self.mx = None;
+    }
+
+    /// `Mx`: the diagonal of the Cartesian inertia at the TCP in the current state, the
+    /// dynamically consistent (J M^-1 J^T)^-1 (Khatib), the inertia the surface really feels
+    /// (the mass on every DoF in point_mass mode). Computed when first asked after a step (it
+    /// costs about a tenth of a step, and a joint-torque loop does not read it), from the
+    /// terms the step's output evaluation left; an error where it is undefined (a singular
+    /// Jacobian) or not finite.
+    pub fn cartesian_inertia_diagonal(&mut self) -> Result<Vector6<f64>, PlantError> {
+        if let Some(mx) = self.mx {
+            return Ok(mx);
+        }
+        let mx = match self.params.robot_mode {
+            PlantMode::Panda => {
+                if !self.terms_current {
+                    let arm = &self.state.arm;
+                    arm_terms(
+                        &self.model,
+                        &mut self.data,
+                        &mut self.mass_factor,
+                        &arm.q,
+                        &arm.dq,
+                    )?;
+                    self.terms_current = true;
+                }
+                let l = self.mass_factor.l();
+                panda::dynamically_consistent_diagonal(&self.data.jacobian, l)?
+            }
+            PlantMode::PointMass => Vector6::repeat(self.params.mass),
+        };
+        if let Some(i) = mx.iter().position(|v| !v.is_finite()) {
+            return Err(PlantError::NonFiniteOutput {
+                t: self.state.time,
+                name: format!("Mx[{}]", i + 1),
+                value: mx[i],
+            });
+        }
+        self.mx = Some(mx);
+        Ok(mx)
     }
 
     /// Advances from the current time by `h` with `inputs` held, in `solver.substeps` equal
@@ -208,6 +249,7 @@ impl Plant {
         check_finite("F_ctrl", inputs.f_ctrl.as_slice())?;
         let before = self.state.clone();
         self.state.time = t;
+        self.mx = None;
         let result = self.advance(h, end, inputs);
         if result.is_err() {
             self.state = before;
@@ -228,6 +270,7 @@ impl Plant {
             state,
             mass_factor,
             terms_current,
+            mx: _,
         } = self;
         let mut gravity_now = state.gravity_held;
         match params.robot_mode {
@@ -296,17 +339,16 @@ impl Plant {
     /// sample.
     fn measure(&mut self, dt: f64) -> Result<PlantOutputs, PlantError> {
         let t = self.state.time;
-        let (q, dq, x, dx, mx, contact) = match self.params.robot_mode {
+        let (q, dq, x, dx, contact) = match self.params.robot_mode {
             PlantMode::Panda => {
                 let arm = self.state.arm;
                 let (data, factor) = (&mut self.data, &mut self.mass_factor);
                 arm_terms(&self.model, data, factor, &arm.q, &arm.dq)?;
                 self.terms_current = true;
-                let mx = panda::dynamically_consistent_diagonal(&data.jacobian, factor.l())?;
                 let contact = tcp_contact(&self.surface, t, &self.data);
                 let d = &self.data;
                 let x = panda::pose_from_rotation_translation(&d.tcp_rotation, &d.tcp_position);
-                (arm.q, arm.dq, x, d.twist, mx, contact)
+                (arm.q, arm.dq, x, d.twist, contact)
             }
             PlantMode::PointMass => {
                 let (z, vz) = (self.state.z, self.state.vz);
@@ -322,7 +364,6 @@ impl Plant {
                     Vector7::zeros(),
                     x,
                     dx,
-                    Vector6::repeat(self.params.mass),
                     contact,
                 )
             }
@@ -332,7 +373,6 @@ impl Plant {
             dq,
             x,
             dx,
-            mx,
             f_ext: self.state.sensor.sample(&contact.wrench, dt),
             k_env: if self.params.env_k_always {
                 contact.k_env_profile()
@@ -349,12 +389,11 @@ impl Plant {
 
 /// No output is ever non-finite: the first that is fails the step, named as the FMU calls it.
 fn check_outputs(t: f64, o: &PlantOutputs) -> Result<(), PlantError> {
-    let vectors: [(&str, &[f64]); 7] = [
+    let vectors: [(&str, &[f64]); 6] = [
         ("q", o.q.as_slice()),
         ("dq", o.dq.as_slice()),
         ("x", o.x.as_slice()),
         ("dx", o.dx.as_slice()),
-        ("Mx", o.mx.as_slice()),
         ("F_ext", o.f_ext.as_slice()),
         ("K_env", o.k_env.as_slice()),
     ];

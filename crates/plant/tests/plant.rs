@@ -62,8 +62,8 @@ fn gravity_compensation_holds_the_arm_still() {
     }
 }
 
-/// The `Mx` output is the diagonal of the dynamically consistent inertia at the state the
-/// outputs report, against `panda::cartesian_inertia` (explicit 6x6 inverse) of an
+/// The `Mx` output (computed when asked) is the diagonal of the dynamically consistent
+/// inertia at the state the outputs report, against `panda::cartesian_inertia` (explicit 6x6 inverse) of an
 /// independent model instance, along a moving trajectory.
 #[test]
 fn mx_is_the_dynamically_consistent_inertia_of_the_reported_state() {
@@ -88,11 +88,56 @@ fn mx_is_the_dynamically_consistent_inertia_of_the_reported_state() {
             panda::cartesian_inertia(&data, panda::CartesianInertia::DynamicallyConsistent)
                 .unwrap()
                 .diagonal();
-        let err = ((out.mx - reference).component_div(&reference)).amax();
+        let mx = plant.cartesian_inertia_diagonal().unwrap();
+        let err = ((mx - reference).component_div(&reference)).amax();
         assert!(err < 1e-12, "step {k}: relative error {err}");
         plant.step(H, &inputs).unwrap();
     }
     assert!(plant.outputs().dq.amax() > 0.1, "the arm should move");
+}
+
+/// `Mx` is computed when asked, from whatever state the plant is in: after a restored state
+/// (the FMU's fmi2SetFMUstate) it equals, bit for bit, the value asked right after the step
+/// that reached that state (there from the step's own output evaluation, here from a fresh
+/// evaluation of the restored joints), and asking for it changes nothing in the steps that
+/// follow (the same trajectory bit for bit as a plant that was never asked).
+#[test]
+fn mx_on_demand_matches_after_a_restored_state_and_leaves_the_motion_alone() {
+    let params = PlantParams {
+        add_gravity: true,
+        ..free_space()
+    };
+    let inputs = PlantInputs {
+        tau: Vector7::from_column_slice(&[1.0, -2.0, 0.5, 1.5, 0.3, -0.4, 0.1]),
+        ..Default::default()
+    };
+    let (mut asked, mut never) = (
+        Plant::new(params.clone(), 0.0).unwrap(),
+        Plant::new(params, 0.0).unwrap(),
+    );
+    let mut saved = None;
+    for k in 0..200 {
+        asked.step(H, &inputs).unwrap();
+        never.step(H, &inputs).unwrap();
+        let mx = asked.cartesian_inertia_diagonal().unwrap();
+        assert_eq!(asked.outputs(), never.outputs(), "step {k}");
+        if k == 99 {
+            saved = Some((asked.state().clone(), mx));
+        }
+    }
+    let (state, mx) = saved.unwrap();
+    asked.set_state(state.clone());
+    assert_eq!(asked.cartesian_inertia_diagonal().unwrap(), mx);
+    never.set_state(state);
+    for k in 0..50 {
+        asked.step(H, &inputs).unwrap();
+        never.step(H, &inputs).unwrap();
+        assert_eq!(
+            asked.outputs(),
+            never.outputs(),
+            "after the restore, step {k}"
+        );
+    }
 }
 
 /// `add_gravity` adds g(q) of the previous communication point: an external controller that
@@ -226,7 +271,10 @@ fn point_mass_settles_where_the_spring_balances_the_force() {
     assert!((out.f_ext[2] - 20.0).abs() < 1e-6, "force {}", out.f_ext[2]);
     assert!(out.contact);
     assert_eq!(out.k_env[2], 2000.0);
-    assert_eq!(out.mx[2], 2.0);
+    assert_eq!(
+        plant.cartesian_inertia_diagonal().unwrap(),
+        Vector6::repeat(2.0)
+    );
 }
 
 /// `env.K_always`: in free flight (t < 44 ms, above the surface) K_env is 0 by default and

@@ -29,6 +29,9 @@ pub struct PandaEnvironment {
     inputs: PlantInputs,
     outputs: PlantOutputs,
     plant: Option<Plant>,
+    /// Where the `Mx` lens puts the plant's value when it is read (computed on demand).
+    #[serde(skip)]
+    mx: [f64; 6],
 }
 
 // Value references: inputs 1.., outputs 100.., parameters 200...
@@ -95,8 +98,9 @@ impl Model for PandaEnvironment {
             .output()
             .units(&TWIST)
             .desc("TCP twist [vx, vy, vz, wx, wy, wz], base frame");
-        t.reals_slice(VR_MX, "Mx", 6, |m: &mut Self| m.outputs.mx.as_mut_slice())
+        t.reals_slice(VR_MX, "Mx", 6, |m: &mut Self| m.cartesian_inertia())
             .output()
+            .on_demand()
             .units(&INERTIA)
             .desc("diagonal of the dynamically consistent Cartesian inertia (J M^-1 J^T)^-1 at the TCP; the mass in point_mass mode");
         t.reals_slice(VR_F_EXT, "F_ext", 6, |m: &mut Self| m.outputs.f_ext.as_mut_slice())
@@ -217,23 +221,23 @@ impl Model for PandaEnvironment {
         .parameter()
         .range(1.0, 10_000.0)
         .desc(
-            "integration sub-steps per communication step (semi-implicit Euler, implicit friction)",
+            "integration sub-steps per communication step (explicit midpoint rule, two model evaluations each)",
         );
         t
     }
 
     fn new() -> Self {
         let params = PlantParams::default();
-        let mut outputs = PlantOutputs {
+        let outputs = PlantOutputs {
             q: params.q_init.into(),
             ..PlantOutputs::default()
         };
-        outputs.mx.fill(0.0);
         PandaEnvironment {
             params,
             inputs: PlantInputs::default(),
             outputs,
             plant: None,
+            mx: [0.0; 6],
         }
     }
 
@@ -275,6 +279,18 @@ impl PandaEnvironment {
     /// The plant (after initialization), for the orchestrator's native mode and tests.
     pub fn plant(&self) -> Option<&Plant> {
         self.plant.as_ref()
+    }
+
+    /// `Mx[1..6]` as the lens reads it: the plant's [`Plant::cartesian_inertia_diagonal`]
+    /// (0 before initialization); NaN where it is undefined, which `fmi2GetReal` refuses
+    /// with a message naming `Mx`.
+    fn cartesian_inertia(&mut self) -> &mut [f64] {
+        if let Some(plant) = &mut self.plant {
+            self.mx = plant
+                .cartesian_inertia_diagonal()
+                .map_or([f64::NAN; 6], Into::into);
+        }
+        &mut self.mx
     }
 
     /// Whether the model runs the Panda or the point mass.

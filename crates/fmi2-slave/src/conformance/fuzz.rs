@@ -302,7 +302,8 @@ pub fn check_corrupted_states<M: Model>(
 /// disordered times; a clock that is not `time = anchor + k h` (non-finite anchor or h, k
 /// beyond its bound, a stored time off the clock, an anchor before the start time); a last
 /// step status fmi2DoStep never leaves; another format version or
-/// GUID; NaN in each Real variable of the model in turn (the message names it). The
+/// GUID; NaN in each Real variable of the model in turn (the message names it; not in an
+/// output computed on demand, which the state does not hold). The
 /// unchanged re-encoding is the original bytes and is accepted. Returns the number of
 /// forged states.
 pub fn check_forged_states<M: Model>(fmu: &Fmu<M>, scenario: &Scenario) -> usize {
@@ -425,7 +426,8 @@ pub fn check_forged_states<M: Model>(fmu: &Fmu<M>, scenario: &Scenario) -> usize
     );
     forged += 2;
     let table = crate::twins::table::<M>();
-    for v in &table.vars {
+    // An output computed on demand is derived when read, not part of the state.
+    for v in table.vars.iter().filter(|v| !v.on_demand) {
         let Value::Real { lens, .. } = &v.value else {
             continue;
         };

@@ -514,14 +514,15 @@ macro_rules! hostile_conformance_tests {
         }
 
         /// Forged states with a valid checksum (machine state, times, NaN or inf in each
-        /// Real variable, GUID, version) are refused for their content, each with its reason.
+        /// Real variable the state holds, GUID, version) are refused for their content, each
+        /// with its reason.
         #[test]
         fn forged_fmu_states_are_refused_for_their_content() {
             let reals = fmu()
                 .table
                 .vars
                 .iter()
-                .filter(|v| v.ty() == $crate::Type::Real)
+                .filter(|v| v.ty() == $crate::Type::Real && !v.on_demand)
                 .count();
             assert_eq!(
                 $crate::conformance::check_forged_states(fmu(), &$scenario(20)),
