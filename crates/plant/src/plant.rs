@@ -186,7 +186,7 @@ impl Plant {
     /// `Mx`: the diagonal of the Cartesian inertia at the TCP in the current state, the
     /// dynamically consistent (J M^-1 J^T)^-1 (Khatib), the inertia the surface really feels
     /// (the mass on every DoF in point_mass mode). Computed when first asked after a step (it
-    /// costs about a tenth of a step, and a joint-torque loop does not read it), from the
+    /// costs about an eighth of a step, and a joint-torque loop does not read it), from the
     /// terms the step's output evaluation left; an error where it is undefined (a singular
     /// Jacobian) or not finite.
     pub fn cartesian_inertia_diagonal(&mut self) -> Result<Vector6<f64>, PlantError> {
