@@ -22,7 +22,7 @@
 //! rejected tick restores the state copied before step 3, so it changes nothing. Steps 7 and
 //! 8 are independent (8 reads F_CTRL and the robot terms, 7 the errors and F_env).
 
-use nalgebra::{Matrix6, Rotation3, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Rotation3, Vector3, Vector6};
 use panda::{Data, Matrix6x7, Panda, PandaError};
 use serde::{Deserialize, Serialize};
 
@@ -93,11 +93,10 @@ pub struct Outputs {
     pub n: Vector6<f64>,
     /// `delta[1..6]` \[s\]: switching period in force.
     pub delta: Vector6<f64>,
-    /// `x[1..6]`: measured pose used.
-    pub x: Vector6<f64>,
-    /// `x_d[1..6]`: admittance reference x0 + e_d (during the impedance phase: the candidate of
-    /// the selected method, eq. 13 with the eq. 14 candidate, or the differential state).
-    pub x_d: Vector6<f64>,
+    /// What [`Outputs::x`] converts: the measured pose used.
+    measured: MeasuredPose,
+    /// What [`Outputs::x_d`] converts (`None` before the first tick: x_d = 0).
+    desired: Option<DesiredPose>,
     /// `x_ref[1..6]`: ideal impedance reference (eq. 20).
     pub x_ref: Vector6<f64>,
     /// `p[1..6]`: x - x_ref.
@@ -123,6 +122,55 @@ pub struct Outputs {
     pub tau_saturated: u64,
     /// Time of this tick \[s\] (0 at the first tick).
     pub time: f64,
+}
+
+/// The measured pose of a tick, kept as the tick has it: its conversion to roll, pitch and
+/// yaw is left to [`Outputs::x`], for the masters that read `x`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+enum MeasuredPose {
+    /// Cartesian mode's input `x_in` (and the pose of the initial outputs).
+    Pose(Vector6<f64>),
+    /// Panda mode: the model's TCP orientation and position.
+    Tcp {
+        rotation: Matrix3<f64>,
+        position: Vector3<f64>,
+    },
+}
+
+impl Default for MeasuredPose {
+    fn default() -> Self {
+        MeasuredPose::Pose(Vector6::zeros())
+    }
+}
+
+/// x_d = x0 + e_d of a tick (eq. 20's chart at R0), kept unconverted for [`Outputs::x_d`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct DesiredPose {
+    x0: Vector6<f64>,
+    e_d: Vector6<f64>,
+    r0: Rotation3<f64>,
+}
+
+impl Outputs {
+    /// `x[1..6]`: the measured pose used `[position; roll, pitch, yaw]` (converted when asked:
+    /// it is a diagnostic most loops do not read).
+    pub fn x(&self) -> Vector6<f64> {
+        match &self.measured {
+            MeasuredPose::Pose(x) => *x,
+            MeasuredPose::Tcp { rotation, position } => {
+                panda::pose_from_rotation_translation(rotation, position)
+            }
+        }
+    }
+
+    /// `x_d[1..6]`: admittance reference x0 + e_d (during the impedance phase: the candidate
+    /// of the selected method, eq. 13 with the eq. 14 candidate, or the differential state);
+    /// converted when asked, 0 before the first tick.
+    pub fn x_d(&self) -> Vector6<f64> {
+        self.desired
+            .as_ref()
+            .map_or_else(Vector6::zeros, |d| pose_plus_r0(&d.x0, &d.e_d, &d.r0))
+    }
 }
 
 /// A rejected tick; the controller's state and outputs are unchanged.
@@ -442,14 +490,14 @@ impl Controller {
             RobotMode::Panda => {
                 panda::compute_all_terms(&self.model, &mut self.data, &u.q, &u.dq)?;
                 let mx = panda::cartesian_inertia(&self.data, p.cartesian_inertia)?;
-                out.x = self.data.pose;
+                out.measured = MeasuredPose::Pose(self.data.pose);
                 out.mx = mx.diagonal();
                 if p.output_gravity {
                     out.tau = self.data.gravity;
                 }
             }
             RobotMode::Cartesian => {
-                out.x = u.x_in;
+                out.measured = MeasuredPose::Pose(u.x_in);
                 out.mx = u.mx_in;
             }
         }
@@ -490,7 +538,7 @@ impl Controller {
         next.gains_in_force(p, dt);
         let imp = next.impedance(p, u, robot, r0, dt);
         let mut out = Outputs {
-            x: robot.x,
+            measured: robot.measured,
             mx: robot.mx.diagonal(),
             f_imp: imp.f_imp,
             time: next.time,
@@ -539,7 +587,10 @@ impl Controller {
                 Robot {
                     position: d.tcp_position,
                     rotation: Rotation3::from_matrix_unchecked(d.tcp_rotation),
-                    x: panda::pose_from_rotation_translation(&d.tcp_rotation, &d.tcp_position),
+                    measured: MeasuredPose::Tcp {
+                        rotation: d.tcp_rotation,
+                        position: d.tcp_position,
+                    },
                     dx: d.twist,
                     mx,
                     jdot_qdot,
@@ -549,7 +600,7 @@ impl Controller {
             RobotMode::Cartesian => Robot {
                 position: Vector3::new(u.x_in[0], u.x_in[1], u.x_in[2]),
                 rotation: rotation_from_rpy(u.x_in[3], u.x_in[4], u.x_in[5]),
-                x: u.x_in,
+                measured: MeasuredPose::Pose(u.x_in),
                 dx: u.dx_in,
                 mx: Matrix6::from_diagonal(&u.mx_in),
                 jdot_qdot: Vector6::zeros(),
@@ -565,8 +616,8 @@ struct Robot {
     position: Vector3<f64>,
     /// TCP orientation R.
     rotation: Rotation3<f64>,
-    /// Measured pose x `[position; roll, pitch, yaw]`.
-    x: Vector6<f64>,
+    /// Measured pose x (its source, converted when asked).
+    measured: MeasuredPose,
     /// Measured twist x'.
     dx: Vector6<f64>,
     /// Cartesian inertia Mx (eq. 5, or the dynamically consistent one).
@@ -729,7 +780,11 @@ impl State {
             e_d[i] = e_d_i;
             e_ref[i] = dof.e_ref;
         }
-        out.x_d = pose_plus_r0(&u.x0, &e_d, &imp.r0);
+        out.desired = Some(DesiredPose {
+            x0: u.x0,
+            e_d,
+            r0: imp.r0,
+        });
         out.x_ref = pose_plus_r0(&u.x0, &e_ref, &imp.r0);
         out.p = imp.e - e_ref;
     }
@@ -899,7 +954,6 @@ fn check_results(out: &Outputs, next: &State) -> Result<(), TickError> {
     // (a sum of x * 0 costs an add's latency per value).
     let mut finite = true;
     for v in [
-        &out.x_d,
         &out.x_ref,
         &out.p,
         &out.mx,
@@ -907,7 +961,6 @@ fn check_results(out: &Outputs, next: &State) -> Result<(), TickError> {
         &out.delta,
         &out.f_jump,
         &out.df_jump,
-        &out.x,
         &out.f_imp,
         &out.n,
         &next.acc,
@@ -917,6 +970,12 @@ fn check_results(out: &Outputs, next: &State) -> Result<(), TickError> {
     }
     for d in &next.dof {
         finite &= all_finite(&[d.e_d, d.de_d, d.cand, d.e_d_diff, d.e_ref, d.de_ref]);
+    }
+    // x and x_d are converted when asked, from finite parts: the TCP transform of finite
+    // joints or the finite x_in, and x0 + e_d, finite exactly when its position sums and
+    // e_d are (x0 is a finite input; the rotation of a finite e_d is finite).
+    if let Some(d) = &out.desired {
+        finite &= all_finite((d.x0 + d.e_d).as_slice());
     }
     if !finite {
         return Err(TickError::NonFiniteResult("outputs or state"));

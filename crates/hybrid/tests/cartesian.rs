@@ -152,7 +152,7 @@ fn n0_is_pure_admittance() {
         worst = worst.max((o.f_ctrl[Z] - f).abs() / f.abs().max(1.0));
         assert!(o.adm[Z]);
         let x_d = u.x0[Z] + ed;
-        assert!((o.x_d[Z] - x_d).abs() < 1e-9);
+        assert!((o.x_d()[Z] - x_d).abs() < 1e-9);
         // advance eq. 8 over the tick
         let n = 200;
         let h = DT / n as f64;
@@ -226,7 +226,7 @@ fn switch_stats(init: SwitchInit, tol: f64) -> SwitchStats {
             }
             s.mean_abs_df += o.df_jump[Z].abs();
             if s.switches == 0 {
-                s.first_e_d = o.x_d[Z] - u.x0[Z];
+                s.first_e_d = o.x_d()[Z] - u.x0[Z];
             }
             s.switches += 1;
         }
@@ -401,7 +401,8 @@ fn bump_free_tuning() {
                 && (995..=1005).contains(&k)
             {
                 max_df = max_df.max((o.f_ctrl[Z] - l.f_ctrl[Z]).abs());
-                max_dxd = max_dxd.max(((o.x_d[Z] - o.x_ref[Z]) - (l.x_d[Z] - l.x_ref[Z])).abs());
+                max_dxd =
+                    max_dxd.max(((o.x_d()[Z] - o.x_ref[Z]) - (l.x_d()[Z] - l.x_ref[Z])).abs());
             }
             pl.step(o.f_ctrl[Z], DT);
             last = Some(o);

@@ -362,7 +362,7 @@ fn initial_outputs_hold_the_arm() {
     let mut c = Controller::new(Params::default()).unwrap();
     let out = c.initial_outputs(&u).unwrap().clone();
     assert_eq!(out.tau, data.gravity);
-    assert_eq!(out.x, data.pose);
+    assert_eq!(out.x(), data.pose);
     let mut c0 = Controller::new(Params {
         output_gravity: false,
         ..Params::default()
@@ -376,4 +376,22 @@ fn initial_outputs_hold_the_arm() {
     let first = c.tick(&far, DT).unwrap();
     let step = (first.tau - out.tau).amax();
     assert!(step <= 1000.0 * DT + 1e-12, "{step}");
+}
+
+/// `x`, converted when asked from the tick's TCP transform, is the pose of the model's
+/// forward kinematics at the tick's joints (`panda::compute_all_terms`, an evaluation of its
+/// own), bit for bit, over ticks that move the arm.
+#[test]
+fn x_after_a_tick_is_the_pose_of_the_ticks_joints() {
+    let model = Panda::gaz2019();
+    let mut data = Data::new(&model);
+    let mut c = Controller::new(Params::default()).unwrap();
+    let mut u = Inputs::default();
+    for k in 0..50 {
+        u.q[1] += 1e-3;
+        u.dq[3] = 0.01 * k as f64;
+        c.tick(&u, DT).unwrap();
+        panda::compute_all_terms(&model, &mut data, &u.q, &u.dq).unwrap();
+        assert_eq!(c.outputs().x(), data.pose, "tick {k}");
+    }
 }

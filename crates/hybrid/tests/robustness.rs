@@ -217,8 +217,9 @@ proptest! {
         for u in &seq {
             let _ = c.tick(u, 1e-3);
             let o = c.outputs();
+            let (x, x_d) = (o.x(), o.x_d());
             let all = o.tau.iter().chain(o.f_ctrl.iter()).chain(o.n.iter()).chain(o.delta.iter())
-                .chain(o.x.iter()).chain(o.x_d.iter()).chain(o.x_ref.iter()).chain(o.p.iter())
+                .chain(x.iter()).chain(x_d.iter()).chain(o.x_ref.iter()).chain(o.p.iter())
                 .chain(o.mx.iter()).chain(o.k_hat.iter()).chain(o.f_imp.iter());
             for v in all {
                 prop_assert!(v.is_finite());

@@ -74,6 +74,12 @@ pub struct HybridController {
     rate_limited: i32,
     saturated: i32,
     controller: Option<Controller>,
+    /// Where the lenses of `x` and `x_d` put [`Outputs::x`] and [`Outputs::x_d`] when read
+    /// (computed on demand).
+    #[serde(skip)]
+    x: [f64; 6],
+    #[serde(skip)]
+    x_d: [f64; 6],
 }
 
 use units::six_dof::*;
@@ -110,6 +116,8 @@ impl Model for HybridController {
             rate_limited: 0,
             saturated: 0,
             controller: None,
+            x: [0.0; 6],
+            x_d: [0.0; 6],
         }
     }
 
@@ -244,14 +252,22 @@ fn outputs(t: &mut Table<HybridController>) {
         .output()
         .unit(&S)
         .desc("switching period in force");
-    t.reals_slice(151, "x", 6, |m: &mut C| m.outputs.x.as_mut_slice())
-        .output()
-        .units(&POSE)
-        .desc("measured pose the controller used");
-    t.reals_slice(161, "x_d", 6, |m: &mut C| m.outputs.x_d.as_mut_slice())
-        .output()
-        .units(&POSE)
-        .desc("admittance reference x0 + e_d");
+    t.reals_slice(151, "x", 6, |m: &mut C| {
+        m.x = m.outputs.x().into();
+        &mut m.x
+    })
+    .output()
+    .on_demand()
+    .units(&POSE)
+    .desc("measured pose the controller used");
+    t.reals_slice(161, "x_d", 6, |m: &mut C| {
+        m.x_d = m.outputs.x_d().into();
+        &mut m.x_d
+    })
+    .output()
+    .on_demand()
+    .units(&POSE)
+    .desc("admittance reference x0 + e_d");
     t.reals_slice(171, "x_ref", 6, |m: &mut C| m.outputs.x_ref.as_mut_slice())
         .output()
         .units(&POSE)
