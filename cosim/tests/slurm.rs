@@ -210,7 +210,8 @@ fn cosim_cmd(cluster: &Cluster, args: &[&str]) -> Command {
     c
 }
 
-/// 12 runs of FirstOrder; `substeps` sets the work per step (1000: about half a second a run).
+/// 12 runs of FirstOrder; `stop` and `substeps` set the work per run (5000 s of 1000
+/// sub-steps a step: about 1.3 s a run of a release build, so that a kill lands mid-run).
 fn sweep_scenario(dir: &Path, name: &str, stop: f64, substeps: u32) -> PathBuf {
     let text = lag("")
         .replace("stop = 2.0", &format!("stop = {stop}"))
@@ -288,10 +289,10 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
 
     // 2. A task killed mid-run: the merge never runs, `merge --missing` names the task's
     //    runs, and rerunning only those completes the sweep.
-    let slow = sweep_scenario(w, "slow.toml", 500.0, 1000);
+    let slow = sweep_scenario(w, "slow.toml", 5000.0, 1000);
     let s = slow.to_str().unwrap();
     let out = w.join("killed");
-    let ids = submit(&cluster, s, &out, &[]);
+    let ids = submit(&cluster, s, &out, &bare);
     let task2 = format!("{}_2", ids[0]);
     wait_for(|| cluster.state(&task2) == "RUNNING", "task 2 to run");
     run_ok({
@@ -340,6 +341,10 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
             rerun.to_str().unwrap(),
             "--jobs",
             "2",
+            "--traces",
+            "none",
+            "--run-files",
+            "none",
         ],
     ));
     let merged = w.join("resumed");
@@ -356,6 +361,10 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
             w.join("slow-whole").to_str().unwrap(),
             "--jobs",
             "2",
+            "--traces",
+            "none",
+            "--run-files",
+            "none",
         ],
     ));
     assert_eq!(
