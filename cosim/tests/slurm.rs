@@ -333,19 +333,19 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
     run_ok(cosim_cmd(
         &cluster,
         &[
-            "sweep",
-            s,
-            "--runs",
-            "1,5,9",
-            "--out",
-            rerun.to_str().unwrap(),
-            "--jobs",
-            "2",
-            "--traces",
-            "none",
-            "--run-files",
-            "none",
-        ],
+            &[
+                "sweep",
+                s,
+                "--runs",
+                "1,5,9",
+                "--out",
+                rerun.to_str().unwrap(),
+                "--jobs",
+                "2",
+            ][..],
+            &bare,
+        ]
+        .concat(),
     ));
     let merged = w.join("resumed");
     let mut args = vec!["merge"];
@@ -355,17 +355,17 @@ fn sharded_sweeps_on_slurm_merge_to_the_unsharded_summary_and_resume() {
     run_ok(cosim_cmd(
         &cluster,
         &[
-            "sweep",
-            s,
-            "--out",
-            w.join("slow-whole").to_str().unwrap(),
-            "--jobs",
-            "2",
-            "--traces",
-            "none",
-            "--run-files",
-            "none",
-        ],
+            &[
+                "sweep",
+                s,
+                "--out",
+                w.join("slow-whole").to_str().unwrap(),
+                "--jobs",
+                "2",
+            ][..],
+            &bare,
+        ]
+        .concat(),
     ));
     assert_eq!(
         std::fs::read(merged.join("summary.csv")).unwrap(),

@@ -360,8 +360,7 @@ impl<M: Model> Snapshot<M> {
                 ));
             }
         }
-        // An output computed on demand is derived from the rest and checked when read.
-        for v in table.vars.iter().filter(|v| !v.on_demand) {
+        for v in table.held_reals() {
             if let Value::Real { lens, .. } = &v.value {
                 let x = *lens(&mut self.model, v.index);
                 if !x.is_finite() {

@@ -542,6 +542,16 @@ impl<M> Clone for Table<M> {
     }
 }
 
+impl<M> Table<M> {
+    /// The Real variables whose values the model holds, so an FMU state carries them: all
+    /// but the outputs computed on demand ([`Vars::on_demand`], derived when read).
+    pub fn held_reals(&self) -> impl Iterator<Item = &Variable<M>> {
+        self.vars
+            .iter()
+            .filter(|v| v.ty() == Type::Real && !v.on_demand)
+    }
+}
+
 impl<M: 'static> Table<M> {
     pub fn new() -> Self {
         Self::default()

@@ -211,13 +211,7 @@ impl Plant {
             }
             PlantMode::PointMass => Vector6::repeat(self.params.mass),
         };
-        if let Some(i) = mx.iter().position(|v| !v.is_finite()) {
-            return Err(PlantError::NonFiniteOutput {
-                t: self.state.time,
-                name: format!("Mx[{}]", i + 1),
-                value: mx[i],
-            });
-        }
+        check_output(self.state.time, "Mx", mx.as_slice())?;
         self.mx = Some(mx);
         Ok(mx)
     }
@@ -398,13 +392,7 @@ fn check_outputs(t: f64, o: &PlantOutputs) -> Result<(), PlantError> {
         ("K_env", o.k_env.as_slice()),
     ];
     for (name, values) in vectors {
-        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
-            return Err(PlantError::NonFiniteOutput {
-                t,
-                name: format!("{name}[{}]", i + 1),
-                value: values[i],
-            });
-        }
+        check_output(t, name, values)?;
     }
     if !o.penetration.is_finite() {
         return Err(PlantError::NonFiniteOutput {
@@ -414,6 +402,18 @@ fn check_outputs(t: f64, o: &PlantOutputs) -> Result<(), PlantError> {
         });
     }
     Ok(())
+}
+
+/// The first non-finite element of the output vector `name`, named as the FMU calls it.
+fn check_output(t: f64, name: &str, values: &[f64]) -> Result<(), PlantError> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(PlantError::NonFiniteOutput {
+            t,
+            name: format!("{name}[{}]", i + 1),
+            value: values[i],
+        }),
+        None => Ok(()),
+    }
 }
 
 /// Stops a diverging integration: |q'_j| beyond [`DIVERGENCE_FACTOR`] times the velocity

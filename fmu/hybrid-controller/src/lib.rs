@@ -6,7 +6,7 @@
 //! feedthrough.
 
 use fmi2_slave::{Experiment, Model, ModelError, State, Step, StepError, Table, units};
-use hybrid::{Controller, Inputs, Outputs, Params};
+use hybrid::{Controller, Inputs, Outputs, Params, Vector6};
 use serde::{Deserialize, Serialize};
 
 fmi2_slave::fmi_enum_codec! {
@@ -74,12 +74,10 @@ pub struct HybridController {
     rate_limited: i32,
     saturated: i32,
     controller: Option<Controller>,
-    /// Where the lenses of `x` and `x_d` put [`Outputs::x`] and [`Outputs::x_d`] when read
-    /// (computed on demand).
+    /// Where the lens of an output computed on demand (`x`, `x_d`) puts its value when read;
+    /// the layer copies it out before the next lens call.
     #[serde(skip)]
-    x: [f64; 6],
-    #[serde(skip)]
-    x_d: [f64; 6],
+    on_demand: [f64; 6],
 }
 
 use units::six_dof::*;
@@ -116,8 +114,7 @@ impl Model for HybridController {
             rate_limited: 0,
             saturated: 0,
             controller: None,
-            x: [0.0; 6],
-            x_d: [0.0; 6],
+            on_demand: [0.0; 6],
         }
     }
 
@@ -177,6 +174,12 @@ impl HybridController {
             iter_max: u32::try_from(self.iter_max).unwrap_or(0),
             ..self.params.clone()
         }
+    }
+
+    /// An output computed on demand from the last tick's outputs, as its lens returns it.
+    fn on_demand(&mut self, value: fn(&Outputs) -> Vector6<f64>) -> &mut [f64] {
+        self.on_demand = value(&self.outputs).into();
+        &mut self.on_demand
     }
 
     /// The controller (after initialization), for the orchestrator's native mode and tests.
@@ -252,22 +255,16 @@ fn outputs(t: &mut Table<HybridController>) {
         .output()
         .unit(&S)
         .desc("switching period in force");
-    t.reals_slice(151, "x", 6, |m: &mut C| {
-        m.x = m.outputs.x().into();
-        &mut m.x
-    })
-    .output()
-    .on_demand()
-    .units(&POSE)
-    .desc("measured pose the controller used");
-    t.reals_slice(161, "x_d", 6, |m: &mut C| {
-        m.x_d = m.outputs.x_d().into();
-        &mut m.x_d
-    })
-    .output()
-    .on_demand()
-    .units(&POSE)
-    .desc("admittance reference x0 + e_d");
+    t.reals_slice(151, "x", 6, |m: &mut C| m.on_demand(Outputs::x))
+        .output()
+        .on_demand()
+        .units(&POSE)
+        .desc("measured pose the controller used");
+    t.reals_slice(161, "x_d", 6, |m: &mut C| m.on_demand(Outputs::x_d))
+        .output()
+        .on_demand()
+        .units(&POSE)
+        .desc("admittance reference x0 + e_d");
     t.reals_slice(171, "x_ref", 6, |m: &mut C| m.outputs.x_ref.as_mut_slice())
         .output()
         .units(&POSE)

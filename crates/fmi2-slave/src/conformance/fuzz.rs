@@ -426,8 +426,7 @@ pub fn check_forged_states<M: Model>(fmu: &Fmu<M>, scenario: &Scenario) -> usize
     );
     forged += 2;
     let table = crate::twins::table::<M>();
-    // An output computed on demand is derived when read, not part of the state.
-    for v in table.vars.iter().filter(|v| !v.on_demand) {
+    for v in table.held_reals() {
         let Value::Real { lens, .. } = &v.value else {
             continue;
         };

@@ -518,12 +518,7 @@ macro_rules! hostile_conformance_tests {
         /// with its reason.
         #[test]
         fn forged_fmu_states_are_refused_for_their_content() {
-            let reals = fmu()
-                .table
-                .vars
-                .iter()
-                .filter(|v| v.ty() == $crate::Type::Real && !v.on_demand)
-                .count();
+            let reals = fmu().table.held_reals().count();
             assert_eq!(
                 $crate::conformance::check_forged_states(fmu(), &$scenario(20)),
                 21 + 2 * reals
