@@ -360,6 +360,11 @@ pub struct Controller {
     /// R0 of the last setpoint orientation (the setpoint's orientation rarely changes).
     #[serde(skip)]
     r0: RpyRotation,
+    /// The gains in force were found at the tuned parameters (step 3 has nothing to do until
+    /// the parameters or the state change; false after deserializing, so the next tick
+    /// compares again).
+    #[serde(skip)]
+    gains_settled: bool,
 }
 
 impl PartialEq for Controller {
@@ -388,6 +393,7 @@ impl Controller {
             data: Data::new(&model),
             model,
             r0: RpyRotation::default(),
+            gains_settled: false,
         })
     }
 
@@ -418,6 +424,7 @@ impl Controller {
             self.state.est = std::array::from_fn(|i| StiffnessEstimator::new(params.est_k_init[i]));
         }
         self.params = params;
+        self.gains_settled = false;
         Ok(())
     }
 
@@ -425,6 +432,7 @@ impl Controller {
     pub fn reset(&mut self) {
         self.state = State::new(&self.params);
         self.outputs = Outputs::default();
+        self.gains_settled = false;
     }
 
     /// Outputs of the last successful tick.
@@ -535,7 +543,9 @@ impl Controller {
         dt: f64,
     ) -> Result<Outputs, TickError> {
         let (p, next) = (&self.params, &mut self.state);
-        next.gains_in_force(p, dt);
+        if !self.gains_settled {
+            self.gains_settled = next.gains_in_force(p, dt);
+        }
         let imp = next.impedance(p, u, robot, r0, dt);
         let mut out = Outputs {
             measured: robot.measured,
@@ -644,18 +654,24 @@ struct Impedance {
 
 impl State {
     /// Step 3: the gains in force approach the tuned parameters with time constant
-    /// `gain_filter_tau` (they start at them at the first tick).
-    fn gains_in_force(&mut self, p: &Params, dt: f64) {
-        if self.started && self.gains != Gains::of(p) {
-            let alpha = if p.gain_filter_tau > 0.0 {
-                1.0 - (-dt / p.gain_filter_tau).exp()
-            } else {
-                1.0
-            };
-            self.gains.approach(p, alpha);
-        } else if !self.started {
-            self.gains = Gains::of(p);
+    /// `gain_filter_tau` (they start at them at the first tick). Returns whether they were
+    /// at them already (or start there).
+    fn gains_in_force(&mut self, p: &Params, dt: f64) -> bool {
+        let target = Gains::of(p);
+        if !self.started {
+            self.gains = target;
+            return true;
         }
+        if self.gains == target {
+            return true;
+        }
+        let alpha = if p.gain_filter_tau > 0.0 {
+            1.0 - (-dt / p.gain_filter_tau).exp()
+        } else {
+            1.0
+        };
+        self.gains.approach(p, alpha);
+        false
     }
 
     /// Step 4: e, ev, Dd (eq. 23) and F_IMP (eq. 4) for all DoFs; the estimates of x'' and
