@@ -81,7 +81,7 @@ impl Default for Inputs {
 }
 
 /// Outputs of the last tick (INTERFACE.md HybridController outputs, plus diagnostics).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     /// `tau[1..7]` \[N m\]: joint torque command (zero in cartesian mode).
     pub tau: Vector7,

@@ -85,7 +85,7 @@ fn run(params: Params, ticks: usize, mut each: impl FnMut(usize, &Inputs, &Outpu
     let mut p = plant();
     for k in 0..ticks {
         let u = inputs(&p, k as f64 * DT);
-        let out = c.tick(&u, DT).unwrap().clone();
+        let out = *c.tick(&u, DT).unwrap();
         each(k, &u, &out);
         p.step(out.f_ctrl[Z], DT);
     }
@@ -340,7 +340,7 @@ fn laws_evaluated_at_switches() {
             let mut u = Inputs::default();
             u.k_env[Z] = 500.0 + 2.0 * k as f64; // 500 .. 2500 N/m
             u.mx_in[Z] = 2.0 + 0.01 * k as f64; // 2 .. 12 kg
-            let o = c.tick(&u, DT).unwrap().clone();
+            let o = *c.tick(&u, DT).unwrap();
             if let Some(q) = &prev {
                 let adm_changed = q.adm[Z] != o.adm[Z];
                 if o.n[Z] != q.n[Z] {
@@ -396,7 +396,7 @@ fn bump_free_tuning() {
                 c.set_params(q).unwrap();
             }
             let u = inputs(&pl, k as f64 * DT);
-            let o = c.tick(&u, DT).unwrap().clone();
+            let o = *c.tick(&u, DT).unwrap();
             if let Some(l) = &last
                 && (995..=1005).contains(&k)
             {
@@ -440,10 +440,10 @@ fn state_round_trip() {
     assert!(restored == c);
     for k in 120..400 {
         let u = inputs(&pl, k as f64 * DT);
-        let a = c.tick(&u, DT).unwrap().clone();
-        let b = restored.tick(&u, DT).unwrap().clone();
-        let d = cloned.tick(&u, DT).unwrap().clone();
-        let e = restored_bin.tick(&u, DT).unwrap().clone();
+        let a = *c.tick(&u, DT).unwrap();
+        let b = *restored.tick(&u, DT).unwrap();
+        let d = *cloned.tick(&u, DT).unwrap();
+        let e = *restored_bin.tick(&u, DT).unwrap();
         assert_eq!(a, b);
         assert_eq!(a, e);
         assert_eq!(a, d);

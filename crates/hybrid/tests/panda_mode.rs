@@ -121,7 +121,7 @@ fn run_k(
         u.dx0[2] = dz0;
         u.ddx0[2] = ddz0;
         u.k_env[2] = k_input;
-        let o = c.tick(&u, DT).unwrap().clone();
+        let o = *c.tick(&u, DT).unwrap();
         check(&arm, &u, &o);
         arm.step(&o.tau);
         fz.push(f[2]);
@@ -342,8 +342,8 @@ fn gravity_in_the_output_is_added_after_the_limits() {
         u.q[0] = 0.001 * k as f64;
         u.dq[3] = 0.01 * (k as f64).sin();
         panda::compute_all_terms(&model, &mut data, &u.q, &u.dq).unwrap();
-        let a = with.tick(&u, DT).unwrap().clone();
-        let b = without.tick(&u, DT).unwrap().clone();
+        let a = *with.tick(&u, DT).unwrap();
+        let b = *without.tick(&u, DT).unwrap();
         assert_eq!(a.tau, b.tau + data.gravity, "tick {k}");
         limited = a.tau_rate_limited;
     }
@@ -360,7 +360,7 @@ fn initial_outputs_hold_the_arm() {
     let u = Inputs::default();
     panda::compute_all_terms(&model, &mut data, &u.q, &u.dq).unwrap();
     let mut c = Controller::new(Params::default()).unwrap();
-    let out = c.initial_outputs(&u).unwrap().clone();
+    let out = *c.initial_outputs(&u).unwrap();
     assert_eq!(out.tau, data.gravity);
     assert_eq!(out.x(), data.pose);
     let mut c0 = Controller::new(Params {

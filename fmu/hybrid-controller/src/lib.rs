@@ -136,7 +136,7 @@ impl Model for HybridController {
         let initial = controller
             .initial_outputs(&self.inputs)
             .map_err(|e| ModelError::new(e.to_string()))?;
-        self.outputs = initial.clone();
+        self.outputs = *initial;
         self.controller = Some(controller);
         Ok(())
     }
@@ -160,7 +160,7 @@ impl Model for HybridController {
         let out = c
             .tick(&self.inputs, step.h)
             .map_err(|e| StepError::Error(e.to_string()))?;
-        self.outputs.clone_from(out);
+        self.outputs = *out;
         self.rate_limited = i32::try_from(out.tau_rate_limited).unwrap_or(i32::MAX);
         self.saturated = i32::try_from(out.tau_saturated).unwrap_or(i32::MAX);
         Ok(())
