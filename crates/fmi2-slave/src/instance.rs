@@ -818,7 +818,10 @@ impl<M: Model> Instance<M> {
             } = &v.value
             {
                 // Branch-free over the run (NaN fails both comparisons).
-                let (lo, hi) = (min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY));
+                let (lo, hi) = (
+                    min.unwrap_or(f64::NEG_INFINITY),
+                    max.unwrap_or(f64::INFINITY),
+                );
                 let ok = |x: &f64| x.is_finite() & (*x >= lo) & (*x <= hi);
                 if !xs.iter().fold(true, |all, x| all & ok(x)) {
                     let d = xs.iter().position(|x| !ok(x)).unwrap_or(0);
