@@ -817,7 +817,7 @@ impl<M: Model> Instance<M> {
                 ..
             } = &v.value
             {
-                // Branch-free over the run (NaN fails both comparisons).
+                // The absent bounds as infinite ones: one branch-free test per value.
                 let (lo, hi) = (
                     min.unwrap_or(f64::NEG_INFINITY),
                     max.unwrap_or(f64::INFINITY),
